@@ -10,6 +10,9 @@
 # exists and that every edge named below is a (non-internal) edge of the network.
 #
 #   name: text              optional; default: the file's stem
+#   release: text           optional; the ADS configuration under test, part of the run id
+#                           (<name>-<release>-s<seed>), so that `fraccol compare` can pair
+#                           two releases' runs by scenario and seed
 #   network: FILE           the .net.xml, or
 #   sumocfg: FILE           a SUMO configuration run unchanged (exactly one of the two): its
 #                           net-file, route-files and additional-files are read from it

@@ -9,7 +9,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libboost-system-dev libsqlite3-dev sqlite3
   sumo sumo-tools
-  python3
+  python3 python3-matplotlib python3-pandas
+  slurm-wlm munge
+  chromium
 )
 
 missing=()

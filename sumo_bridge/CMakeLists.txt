@@ -23,6 +23,8 @@ add_library(fraccol_sumo_bridge
   src/corpus.cc
   src/run_command.cc
   src/export_command.cc
+  src/child_process.cc
+  src/conflict_filter.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
 )
 add_library(fraccol::sumo_bridge ALIAS fraccol_sumo_bridge)

@@ -88,6 +88,15 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--ttc", run.ttc_threshold, "Conflict when TTC drops below this [s]")
       ->check(CLI::Range(0.1, 10.0))
       ->capture_default_str();
+  run_cmd->add_option("--release", run.release, "ADS release name (overrides the scenario's)");
+  run_cmd->add_option("--keep-type", run.keep.types, "Keep only conflicts of this type (repeatable)");
+  run_cmd->add_option("--keep-role", run.keep.roles,
+                      "Keep only conflicts with this ADS role (repeatable)");
+  run_cmd->add_option("--keep-min-fc", run.keep.min_fc, "Keep only conflicts with fc at least this");
+  run.keep.type_field = "--keep-type";
+  run.keep.role_field = "--keep-role";
+  run.keep.min_fc_field = "--keep-min-fc";
+
 
   sb::ExportArgs exp;
   CLI::App* export_cmd =

@@ -1,12 +1,12 @@
-// Corpus schema (version 1, stored in PRAGMA user_version). Rollback journal (not WAL), so
+// Corpus schema (version 2, stored in PRAGMA user_version). Rollback journal (not WAL), so
 // the corpus is one file that can be copied once no run is writing to it. Doubles are REAL:
 // an exact binary round trip, except that −0.0 reads back as +0.0 (SQLite stores integral
 // REALs as integers) and NaN as NULL. A run is inserted in one transaction (BEGIN IMMEDIATE;
 // concurrent writers wait up to 60 s for each other).
 //
 //   runs          one row per run
-//     run_id TEXT PRIMARY KEY       "<scenario>-s<seed>"
-//     scenario TEXT, scenario_file TEXT
+//     run_id TEXT PRIMARY KEY       "<scenario>-s<seed>" or "<scenario>-<release>-s<seed>"
+//     scenario TEXT, release TEXT ('' for none), scenario_file TEXT
 //     seed INTEGER                  the uint64 seed's bits as a signed 64-bit integer
 //     step_length REAL [s], sim_seconds REAL [s], ads_distance_km REAL
 //     complete INTEGER (0/1), teleports INTEGER, sumo_collisions INTEGER, sumo_version TEXT
@@ -47,13 +47,14 @@
 namespace fraccol::sumo_bridge {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;  // 2: runs.release
 constexpr int kBusyTimeoutMs = 60000;
 
 constexpr std::string_view kSchema = R"sql(
 CREATE TABLE runs (
   run_id TEXT PRIMARY KEY,
   scenario TEXT NOT NULL,
+  release TEXT NOT NULL,
   scenario_file TEXT NOT NULL,
   seed INTEGER NOT NULL,
   step_length REAL NOT NULL,
@@ -279,10 +280,10 @@ auto parse_stored(Parse parse, const std::string& text, std::string_view column,
 struct Inserts {
   explicit Inserts(sqlite3* db)
       : run(db,
-            "INSERT INTO runs (run_id, scenario, scenario_file, seed, step_length, sim_seconds,"
-            " ads_distance_km, complete, teleports, sumo_collisions, sumo_version, ads_inserted,"
-            " ads_insertion_delay, ads_teleported, ads_removed)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+            "INSERT INTO runs (run_id, scenario, release, scenario_file, seed, step_length,"
+            " sim_seconds, ads_distance_km, complete, teleports, sumo_collisions, sumo_version,"
+            " ads_inserted, ads_insertion_delay, ads_teleported, ads_removed)"
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         conflict(db,
                  "INSERT INTO conflicts (run_id, scene_id, conflict_type, conflict_group,"
                  " initiator, responder, initiator_type, responder_type, por, t_start, t_end,"
@@ -428,7 +429,8 @@ void Corpus::end_run(const RunInfo& run) {
   }
   std::unique_ptr<Writing> writing = std::move(writing_);
   writing->inserts.run
-      .bind(run.run_id, run.scenario, run.scenario_file, static_cast<std::int64_t>(run.seed),
+      .bind(run.run_id, run.scenario, run.release, run.scenario_file,
+            static_cast<std::int64_t>(run.seed),
             run.step_length, run.sim_seconds, run.ads_distance_km, run.complete, run.teleports,
             run.sumo_collisions, run.sumo_version, run.ads_inserted, run.ads_insertion_delay,
             run.ads_teleported, run.ads_removed)
@@ -493,7 +495,7 @@ std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& 
 
 std::vector<RunInfo> Corpus::runs() const {
   Statement q(db_,
-              "SELECT run_id, scenario, scenario_file, seed, step_length, sim_seconds,"
+              "SELECT run_id, scenario, release, scenario_file, seed, step_length, sim_seconds,"
               " ads_distance_km, complete, teleports, sumo_collisions, sumo_version, ads_inserted,"
               " ads_insertion_delay, ads_teleported, ads_removed FROM runs ORDER BY run_id");
   std::vector<RunInfo> out;
@@ -502,19 +504,20 @@ std::vector<RunInfo> Corpus::runs() const {
     RunInfo r;
     r.run_id = q.text(0);
     r.scenario = q.text(1);
-    r.scenario_file = q.text(2);
-    r.seed = static_cast<std::uint64_t>(q.integer(3));
-    r.step_length = q.real(4);
-    r.sim_seconds = q.real(5);
-    r.ads_distance_km = q.real(6);
-    r.complete = q.integer(7) != 0;
-    r.teleports = static_cast<int>(q.integer(8));
-    r.sumo_collisions = static_cast<int>(q.integer(9));
-    r.sumo_version = q.text(10);
-    r.ads_inserted = q.integer(11) != 0;
-    r.ads_insertion_delay = q.real(12);
-    r.ads_teleported = q.integer(13) != 0;
-    r.ads_removed = q.text(14);
+    r.release = q.text(2);
+    r.scenario_file = q.text(3);
+    r.seed = static_cast<std::uint64_t>(q.integer(4));
+    r.step_length = q.real(5);
+    r.sim_seconds = q.real(6);
+    r.ads_distance_km = q.real(7);
+    r.complete = q.integer(8) != 0;
+    r.teleports = static_cast<int>(q.integer(9));
+    r.sumo_collisions = static_cast<int>(q.integer(10));
+    r.sumo_version = q.text(11);
+    r.ads_inserted = q.integer(12) != 0;
+    r.ads_insertion_delay = q.real(13);
+    r.ads_teleported = q.integer(14) != 0;
+    r.ads_removed = q.text(15);
     out.push_back(std::move(r));
   }
   return out;

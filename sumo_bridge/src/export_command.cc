@@ -37,16 +37,6 @@ std::string cell(std::string_view text) {
   return out + '"';
 }
 
-// Parses an optional flag value with `parse`; InputError naming the flag otherwise.
-template <typename Parse>
-auto parse_flag(const std::optional<std::string>& text, Parse parse, const char* flag,
-                const std::string& allowed) -> decltype(parse(std::string_view())) {
-  if (!text) return std::nullopt;
-  auto value = parse(*text);
-  if (!value) throw InputError("", 0, flag, "unknown value '" + *text + "'; allowed: " + allowed);
-  return value;
-}
-
 void write_trajectory(std::ostream& out, const std::string& scene_id, const risk::Trajectory& t) {
   const std::string fixed = ',' + cell(t.id) + ',' + std::string(risk::to_string(t.type));
   const std::string body = ',' + exact(t.length) + ',' + exact(t.width) + ',' +
@@ -99,28 +89,17 @@ Corpus open_corpus(const std::filesystem::path& file) {
 
 }  // namespace
 
-bool ExportFilter::keeps(const ConflictRecord& r) const {
-  return (!type || r.conflict.type == *type) && (!role || r.ads_role == *role) &&
-         (!min_fc || r.score.pmf.fc() >= *min_fc) && (!level || r.score.pmf[*level] > 0);
-}
-
-ExportFilter parse_export_filter(const ExportArgs& args) {
-  ExportFilter f;
-  f.type = parse_flag(args.type, risk::parse_conflict_type, "--type",
-                      "the 32 snake_case types of taxonomy.md, e.g. rear_end_lead_stopped, "
-                      "cut_in, straight_crossing_path, pedestrian_midblock, other");
-  f.role = parse_flag(args.role, parse_ads_role, "--role", "initiator, responder, neither");
-  f.level = parse_flag(args.level, risk::parse_level, "--level", "L0, L1, L2, none");
-  if (args.min_fc && !(*args.min_fc >= 0 && *args.min_fc <= 1)) {
-    throw InputError("", 0, "--min-fc",
-                     "must be in [0, 1], got " + fmt::format("{}", *args.min_fc));
-  }
-  f.min_fc = args.min_fc;
-  return f;
+ConflictFilter parse_export_filter(const ExportArgs& args) {
+  ConflictFilterText text;
+  if (args.type) text.types = {*args.type};
+  if (args.role) text.roles = {*args.role};
+  text.min_fc = args.min_fc;
+  text.level = args.level;
+  return parse_conflict_filter(text);
 }
 
 std::size_t run_export(const ExportArgs& args) {
-  const ExportFilter filter = parse_export_filter(args);
+  const ConflictFilter filter = parse_export_filter(args);
   const std::filesystem::path file = args.dir / kCorpusFile;
   const Corpus corpus = open_corpus(file);
   const std::vector<std::string> all = run_ids(corpus);

@@ -109,6 +109,8 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
   Scenario scenario =
       args.scenario ? load_scenario(*args.scenario) : default_scenario(args.source_dir);
   if (args.seed) scenario.seed = *args.seed;
+  if (args.release) scenario.release = *args.release;
+  const ConflictFilter keep = parse_conflict_filter(args.keep);
   scenario.sumo_args.insert(scenario.sumo_args.end(), args.sumo_args.begin(), args.sumo_args.end());
   const risk::BehaviourModel model =
       args.model ? risk::load_behaviour_model(*args.model)
@@ -130,6 +132,7 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
   options.on_conflict = [&](ConflictRecord&& record) {
     boost::asio::post(writer, [&, r = std::move(record)] {
       if (write_error) return;
+      if (!keep.keeps(r)) return accumulated.drop();
       try {
         sinks.add(r);
         accumulated.add(r);

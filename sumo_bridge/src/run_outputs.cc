@@ -68,7 +68,7 @@ void RunSummary::add(const ConflictRecord& r) {
   }
 }
 
-ordered_json RunSummary::json(const RunInfo& run) const {
+ordered_json RunSummary::conflicts_json() const {
   ordered_json outcomes = ordered_json::object();
   for (Level level : risk::kAllLevels) {
     outcomes[std::string(risk::to_string(level))] = ads_outcomes_[static_cast<int>(level)];
@@ -80,10 +80,6 @@ ordered_json RunSummary::json(const RunInfo& run) const {
     roles[std::string(to_string(role))] = by_role_[static_cast<int>(role)].json();
   }
   return {
-      {"run_id", run.run_id},
-      {"scenario", run.scenario},
-      {"scenario_file", run.scenario_file},
-      {"seed", run.seed},
       {"conflicts", conflicts_},
       {"fc", levels_json(fc_)},
       {"p_none", fc_[Level::kNone]},
@@ -95,6 +91,20 @@ ordered_json RunSummary::json(const RunInfo& run) const {
         {"human_better", human_better_}}},
       {"by_type", types},
       {"by_role", roles},
+  };
+}
+
+ordered_json RunSummary::json(const RunInfo& run) const {
+  ordered_json doc = {
+      {"run_id", run.run_id},
+      {"scenario", run.scenario},
+      {"release", run.release},
+      {"scenario_file", run.scenario_file},
+      {"seed", run.seed},
+  };
+  doc.update(conflicts_json());
+  doc.update(ordered_json{
+      {"filtered_out", filtered_out_},
       {"ads_distance_km", run.ads_distance_km},
       {"sim_seconds", run.sim_seconds},
       {"step_length", run.step_length},
@@ -107,7 +117,8 @@ ordered_json RunSummary::json(const RunInfo& run) const {
         {"removed", run.ads_removed}}},
       {"sumo_version", run.sumo_version},
       {"complete", run.complete},
-  };
+  });
+  return doc;
 }
 
 ordered_json run_summary(const RunInfo& run, const std::vector<ConflictRecord>& conflicts) {

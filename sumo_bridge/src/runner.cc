@@ -89,6 +89,7 @@ class Run {
         pool_(static_cast<std::size_t>(std::max(1, options.threads))) {
     info_.run_id = run_id(scenario);
     info_.scenario = scenario.name;
+    info_.release = scenario.release;
     info_.scenario_file = scenario.file.empty() ? "<embedded default>" : scenario.file.string();
     info_.seed = scenario.seed;
     info_.step_length = scenario.step_length;
@@ -308,7 +309,8 @@ class Run {
 }  // namespace
 
 std::string run_id(const Scenario& scenario) {
-  return scenario.name + "-s" + std::to_string(scenario.seed);
+  const std::string release = scenario.release.empty() ? "" : "-" + scenario.release;
+  return scenario.name + release + "-s" + std::to_string(scenario.seed);
 }
 
 RunResult run_scenario(const Scenario& scenario, const risk::BehaviourModel& model,

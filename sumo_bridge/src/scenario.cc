@@ -409,9 +409,9 @@ ScriptedInitiator read_initiator(const Reader& reader, const Field& field, const
 
 Scenario parse_scenario(const std::string& yaml, const std::string& name,
                         const fs::path& base_dir) {
-  static constexpr std::array<std::string_view, 11> kKeys = {
-      "name", "network", "sumocfg", "routes",    "additional", "step_length",
-      "end",  "seed",    "ads",     "sumo_args", "initiators"};
+  static constexpr std::array<std::string_view, 12> kKeys = {
+      "name", "release", "network", "sumocfg",   "routes",    "additional",
+      "step_length", "end", "seed", "ads", "sumo_args", "initiators"};
   static constexpr std::array<std::string_view, 2> kNetworkForms = {"network", "sumocfg"};
   const Reader reader(name);
   const Field root{risk::load_yaml_document(yaml, name, "scenario"), "", 0};
@@ -421,6 +421,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& name,
   Scenario s;
   s.name = fs::path(name).stem().string();
   if (const Field* f = find(top, "name")) s.name = reader.text(*f);
+  if (const Field* f = find(top, "release")) s.release = reader.text(*f);
   // A value the scenario sets wins over its SUMO configuration's (read with its own reader).
   std::optional<SumoConfig> config;
   using Source = std::pair<const Reader*, const Field*>;

@@ -74,6 +74,7 @@ RunInfo run_info(const std::string& id) {
   RunInfo run;
   run.run_id = id;
   run.scenario = "cut_in";
+  run.release = "idm_v2";
   run.scenario_file = "scenarios/cut_in.yaml";
   run.seed = (std::uint64_t{1} << 63) + 5;  // beyond int64: stored by its bits
   run.step_length = 0.1;
@@ -201,6 +202,7 @@ TEST(Corpus, RoundTripsRunsOrderedById) {
   const RunInfo& a = runs[0];
   EXPECT_EQ(a.run_id, "a-s1");
   EXPECT_EQ(a.scenario, expected.scenario);
+  EXPECT_EQ(a.release, "idm_v2");
   EXPECT_EQ(a.scenario_file, expected.scenario_file);
   EXPECT_EQ(a.seed, expected.seed);
   expect_same_bits(a.step_length, expected.step_length, "step_length");
@@ -256,7 +258,7 @@ TEST(Corpus, PassesIntegrityAndForeignKeyChecks) {
   Raw raw(file);
   EXPECT_EQ(raw.scalar("PRAGMA integrity_check"), "ok");
   EXPECT_EQ(raw.scalar("PRAGMA foreign_key_check"), "");  // no violating row
-  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "2");
   EXPECT_EQ(raw.scalar("PRAGMA journal_mode"), "delete");
 }
 
@@ -314,8 +316,8 @@ TEST(Corpus, RejectsFilesThatAreNotACorpus) {
 
   fs::remove(file);
   { Corpus corpus(file); }
-  Raw(file).exec("PRAGMA user_version = 2");
-  EXPECT_NE(runtime_error_of([&] { Corpus corpus(file); }).find("schema version 2"),
+  Raw(file).exec("PRAGMA user_version = 1");  // a corpus of an older fraccol (no runs.release)
+  EXPECT_NE(runtime_error_of([&] { Corpus corpus(file); }).find("schema version 1"),
             std::string::npos);
 }
 

@@ -258,15 +258,18 @@ TEST(ExportFilter, BadFlagValuesNameTheFlag) {
   }
 }
 
-TEST(ExportFilter, KeepsOnlyRecordsMatchingEverySetField) {
+TEST(ConflictFilter, KeepsOnlyRecordsMatchingEverySetField) {
   const ConflictRecord r =
       record("c", ConflictType::kCutIn, AdsRole::kResponder, {0.0, 0.2, 0.0, 0.8});
-  EXPECT_TRUE(ExportFilter{}.keeps(r));
-  EXPECT_TRUE((ExportFilter{ConflictType::kCutIn, AdsRole::kResponder, 0.2, Level::kL1}.keeps(r)));
-  EXPECT_FALSE((ExportFilter{ConflictType::kMerge, {}, {}, {}}.keeps(r)));
-  EXPECT_FALSE((ExportFilter{{}, AdsRole::kInitiator, {}, {}}.keeps(r)));
-  EXPECT_FALSE((ExportFilter{{}, {}, 0.2000001, {}}.keeps(r)));
-  EXPECT_FALSE((ExportFilter{{}, {}, {}, Level::kL0}.keeps(r)));  // P(L0) = 0
+  EXPECT_TRUE(ConflictFilter{}.keeps(r));
+  EXPECT_TRUE((ConflictFilter{{ConflictType::kCutIn}, {AdsRole::kResponder}, 0.2, Level::kL1}.keeps(r)));
+  EXPECT_FALSE((ConflictFilter{{ConflictType::kMerge}, {}, {}, {}}.keeps(r)));
+  EXPECT_FALSE((ConflictFilter{{}, {AdsRole::kInitiator}, {}, {}}.keeps(r)));
+  EXPECT_FALSE((ConflictFilter{{}, {}, 0.2000001, {}}.keeps(r)));
+  EXPECT_FALSE((ConflictFilter{{}, {}, {}, Level::kL0}.keeps(r)));  // P(L0) = 0
+  // A list holds when any entry matches.
+  EXPECT_TRUE((ConflictFilter{{ConflictType::kMerge, ConflictType::kCutIn}, {}, {}, {}}.keeps(r)));
+  EXPECT_FALSE((ConflictFilter{{}, {AdsRole::kInitiator, AdsRole::kNeither}, {}, {}}.keeps(r)));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fraccol/risk/error.h"
+#include "fraccol/sumo_bridge/runner.h"
 #include "xml_scan.h"
 
 namespace fraccol::sumo_bridge {
@@ -135,8 +136,8 @@ constexpr std::string_view kAds = "ads: {route: [a_in, b_out]}";
 const ErrorCase kErrorCases[] = {
     // unknown keys, listing the allowed ones
     {"UnknownTopLevelKey", lines({kNetwork, kAds, "stop: 10"}), 3, "stop",
-     "unknown key 'stop' (allowed: name, network, sumocfg, routes, additional, step_length, end, "
-     "seed, ads, sumo_args, initiators)"},
+     "unknown key 'stop' (allowed: name, release, network, sumocfg, routes, additional, "
+     "step_length, end, seed, ads, sumo_args, initiators)"},
     {"UnknownAdsKey", lines({kNetwork, "ads:", "  route: [a_in]", "  speed: 3"}), 4, "ads.speed",
      "unknown key 'speed' (allowed: id, vtype, route, from, to, depart"},
     {"UnknownActionKey",
@@ -456,6 +457,7 @@ TEST(Scenario, OmittedKeysTakeTheirDefaults) {
                        "    person: true", "    route: [a_in]", "    trigger: {time: 2}"}));
   const Scenario s = load_scenario(file);
   EXPECT_EQ(s.name, "quiet_morning");
+  EXPECT_EQ(s.release, "");
   EXPECT_TRUE(s.routes.empty());
   EXPECT_TRUE(s.additional.empty());
   EXPECT_TRUE(s.sumo_args.empty());
@@ -478,6 +480,16 @@ TEST(Scenario, OmittedKeysTakeTheirDefaults) {
   EXPECT_EQ(s.initiators[1].vtype, "DEFAULT_PEDTYPE");
   EXPECT_FALSE(s.initiators[1].action.brake || s.initiators[1].action.lane_change ||
                s.initiators[1].action.speed);
+}
+
+TEST(Scenario, ReleaseNamesTheRunAfterScenarioReleaseAndSeed) {
+  const TempDir dir;
+  Scenario s = load_scenario(
+      dir.write("gap.yaml", lines({"name: gap", "release: idm_v2", kNetwork, kAds, "seed: 7"})));
+  EXPECT_EQ(s.release, "idm_v2");
+  EXPECT_EQ(run_id(s), "gap-idm_v2-s7");
+  s.release = "";
+  EXPECT_EQ(run_id(s), "gap-s7");
 }
 
 TEST(Scenario, AdsRoutedFromTo) {

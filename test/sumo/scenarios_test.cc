@@ -389,6 +389,36 @@ TEST(ScenarioRun, DefaultFindsAgentAndAdsInitiatedConflicts) {
   }
 }
 
+TEST(ScenarioRun, ReleaseNamesTheRunAndKeepFlagsDropConflictsBeforeEveryOutput) {
+  // Seed 2 of the default has two ADS-initiated conflicts and one agent-initiated cut-in.
+  const fs::path dir = root_dir() / "default_keep";
+  const Result r = fraccol(
+      "run --seed 2 --release r7 --keep-role responder --keep-type cut_in --out " +
+          (dir / "run").string(),
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["run_id"], "default-r7-s2");
+  EXPECT_EQ(summary["release"], "r7");
+  EXPECT_EQ(summary["conflicts"], 1);
+  EXPECT_EQ(summary["filtered_out"], 2);
+  EXPECT_EQ(summary["ads_initiated"]["count"], 0);
+  EXPECT_EQ(summary["agent_initiated"]["count"], 1);
+  const Table t = read_table(dir / "run" / "conflicts.csv");
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.cell(0, "conflict_type"), "cut_in");
+  EXPECT_EQ(t.cell(0, "ads_role"), "responder");
+}
+
+TEST(ScenarioRun, UnknownKeepRoleExitsTwoNamingTheFlag) {
+  const fs::path dir = root_dir() / "default_bad_keep";
+  const Result r = fraccol("run --keep-role driver --out " + (dir / "run").string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--keep-role"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown value 'driver'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "run" / "summary.json"));
+}
+
 fs::path write(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
   std::ofstream(file, std::ios::binary) << text;

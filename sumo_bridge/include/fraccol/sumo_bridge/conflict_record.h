@@ -44,8 +44,9 @@ struct ConflictRecord {
 
 /// Run-level facts for summary.json and the corpus's runs table.
 struct RunInfo {
-  std::string run_id;            ///< "<scenario>-s<seed>"
+  std::string run_id;            ///< "<scenario>-s<seed>", or "<scenario>-<release>-s<seed>"
   std::string scenario;          ///< scenario name
+  std::string release;           ///< ADS release under test ("" for none)
   std::string scenario_file;     ///< path as given ("<embedded default>" for the default)
   std::uint64_t seed = 0;
   double step_length = 0.1;      ///< [s]

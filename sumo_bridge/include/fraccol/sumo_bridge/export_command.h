@@ -13,9 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "fraccol/risk/conflict.h"
-#include "fraccol/risk/severity.h"
-#include "fraccol/sumo_bridge/conflict_record.h"
+#include "fraccol/sumo_bridge/conflict_filter.h"
 
 namespace fraccol::sumo_bridge {
 
@@ -31,19 +29,9 @@ struct ExportArgs {
   std::optional<std::string> level;   ///< --level: only conflicts with P(level) > 0
 };
 
-/// Which conflicts to export; every set field must hold.
-struct ExportFilter {
-  std::optional<risk::ConflictType> type;
-  std::optional<AdsRole> role;
-  std::optional<double> min_fc;
-  std::optional<risk::Level> level;
-
-  bool keeps(const ConflictRecord& record) const;
-};
-
 /// The filter of the flags; risk::InputError naming the flag (field "--type", …) and the
 /// allowed values on an unknown name or a min-fc outside [0, 1].
-ExportFilter parse_export_filter(const ExportArgs& args);
+ConflictFilter parse_export_filter(const ExportArgs& args);
 
 /// Writes args.scenes and args.meta atomically and returns the number of conflicts
 /// exported. risk::InputError when DIR holds no readable corpus, a flag is bad or the --run

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "fraccol/sumo_bridge/conflict_filter.h"
+
 namespace fraccol::sumo_bridge {
 
 struct RunArgs {
@@ -22,6 +24,8 @@ struct RunArgs {
   std::optional<std::filesystem::path> model;     ///< nullopt: the embedded default model
   std::filesystem::path source_dir;               ///< where networks/ and scenarios/ live
   std::vector<std::string> sumo_args;             ///< appended to the scenario's sumo_args
+  std::optional<std::string> release;             ///< overrides the scenario's release
+  ConflictFilterText keep;                        ///< --keep-*: conflicts to keep (default all)
 };
 
 /// Runs and writes every output; prints a short table on `out`. Returns the exit code:

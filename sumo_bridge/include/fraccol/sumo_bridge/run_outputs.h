@@ -21,8 +21,9 @@ namespace fraccol::sumo_bridge {
 nlohmann::ordered_json levels_json(const risk::LevelSums& sums);
 
 /// The run summary document, accumulated a conflict at a time so that a long run keeps no
-/// per-conflict state (keys are a contract; see README). Besides the run facts:
-/// "fc" sums every conflict's PMF; "ads_initiated" / "agent_initiated" split the conflicts
+/// per-conflict state (keys are a contract; see README). The conflict aggregate
+/// (conflicts_json) is shared by a run's summary and a sweep's (sweep_command.h), which adds
+/// the conflicts of all its runs in (run_id, scene_id) order. "fc" sums every conflict's PMF; "ads_initiated" / "agent_initiated" split the conflicts
 /// by whether the ADS is the initiator or the responder. For the latter, "fc_human" is what
 /// the modelled human responders would have done in the ADS's place, "ads_outcomes" counts
 /// the ADS's own logged levels and "human_better" counts the conflicts where the ADS's
@@ -31,7 +32,17 @@ nlohmann::ordered_json levels_json(const risk::LevelSums& sums);
 class RunSummary {
  public:
   void add(const ConflictRecord& record);
+  /// Counts a conflict left out by the run's filter ("filtered_out").
+  void drop() { ++filtered_out_; }
+  /// The conflict aggregate: "conflicts", "fc", "p_none", "ads_initiated",
+  /// "agent_initiated", "by_type", "by_role", in this order.
+  nlohmann::ordered_json conflicts_json() const;
+  /// A run's summary: run_id, scenario, release, scenario_file, seed, conflicts_json(),
+  /// filtered_out, then the run facts.
   nlohmann::ordered_json json(const RunInfo& run) const;
+  std::size_t conflicts() const { return conflicts_; }
+  /// Σ PMF over every added conflict.
+  const risk::LevelSums& fc() const { return fc_; }
   /// Conflicts per type and ADS role (indexed by AdsRole), for the run's printed table.
   const std::map<risk::ConflictType, std::array<std::size_t, 3>>& type_roles() const {
     return type_roles_;
@@ -48,6 +59,7 @@ class RunSummary {
     nlohmann::ordered_json json() const;
   };
   std::size_t conflicts_ = 0;
+  std::size_t filtered_out_ = 0;
   risk::LevelSums fc_;
   Tally ads_initiated_, agent_initiated_;
   std::array<std::size_t, 4> ads_outcomes_{0, 0, 0, 0};  ///< by Level

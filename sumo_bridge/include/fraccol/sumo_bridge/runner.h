@@ -53,7 +53,8 @@ struct RunResult {
   RunTiming timing;
 };
 
-/// "<scenario>-s<seed>": the run's id in the corpus and in merged outputs.
+/// "<scenario>-s<seed>", or "<scenario>-<release>-s<seed>" when the scenario names a
+/// release: the run's id in the corpus and in merged outputs.
 std::string run_id(const Scenario& scenario);
 
 /// Runs the scenario until its end or until `stop` becomes true (then `info.complete` is

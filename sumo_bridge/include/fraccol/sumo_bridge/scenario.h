@@ -59,6 +59,9 @@ struct AdsConfig {
 
 struct Scenario {
   std::string name;                        ///< defaults to the file's stem
+  /// The ADS configuration under test ("" for none): part of the run id, so that runs of
+  /// two releases on the same scenario and seed can be paired (`fraccol compare`).
+  std::string release;
   std::filesystem::path file;              ///< "" for the embedded default
   std::optional<std::filesystem::path> sumocfg;  ///< user's configuration, run unchanged
   std::filesystem::path net;               ///< .net.xml (from the sumocfg when given)
