@@ -10,6 +10,10 @@ add_library(fraccol_sumo_bridge
   src/atomic_file.cc
   src/results_csv.cc
   src/score_command.cc
+  src/verify_checks.cc
+  src/verify_table.cc
+  src/bootstrap.cc
+  src/verify_command.cc
   src/impact_command.cc
   src/sumo_boundary.cc
   src/sumo_session.cc
@@ -23,8 +27,29 @@ add_library(fraccol_sumo_bridge
   src/corpus.cc
   src/run_command.cc
   src/export_command.cc
+  src/report_command.cc
+  src/corpus_merge.cc
+  src/merge_command.cc
+  src/progress.cc
+  src/sweep_command.cc
   src/child_process.cc
   src/conflict_filter.cc
+  src/yaml_reader.cc
+  src/sumo_config.cc
+  src/scenario_writer.cc
+  src/sweep_inputs.cc
+  src/sweep_reader.cc
+  src/sweep_plan.cc
+  src/sweep_cell.cc
+  src/junit.cc
+  src/budget.cc
+  src/compare_command.cc
+  src/benchmark_scene.cc
+  src/benchmark_population.cc
+  src/benchmark_human.cc
+  src/benchmark_episode.cc
+  src/benchmark_generator.cc
+  src/benchmark_command.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
 )
 add_library(fraccol::sumo_bridge ALIAS fraccol_sumo_bridge)

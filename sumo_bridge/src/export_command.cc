@@ -37,7 +37,12 @@ std::string cell(std::string_view text) {
   return out + '"';
 }
 
-void write_trajectory(std::ostream& out, const std::string& scene_id, const risk::Trajectory& t) {
+}  // namespace
+
+std::string_view scenes_csv_header() { return kScenesHeader; }
+std::string_view meta_csv_header() { return kMetaHeader; }
+
+void write_scene_rows(std::ostream& out, const std::string& scene_id, const risk::Trajectory& t) {
   const std::string fixed = ',' + cell(t.id) + ',' + std::string(risk::to_string(t.type));
   const std::string body = ',' + exact(t.length) + ',' + exact(t.width) + ',' +
                            (t.mass ? exact(*t.mass) : std::string());
@@ -47,10 +52,14 @@ void write_trajectory(std::ostream& out, const std::string& scene_id, const risk
   }
 }
 
-void write_meta(std::ostream& out, const std::string& scene_id, const risk::ConflictCase& c) {
+void write_meta_row(std::ostream& out, const std::string& scene_id, const risk::ConflictCase& c,
+                    std::optional<risk::Level> gt_severity) {
   out << scene_id << ',' << cell(c.initiator.id) << ',' << cell(c.responder.id) << ','
-      << exact(c.por) << ',' << risk::to_string(c.type) << ",\n";
+      << exact(c.por) << ',' << risk::to_string(c.type) << ','
+      << (gt_severity ? risk::to_string(*gt_severity) : "") << '\n';
 }
+
+namespace {
 
 std::vector<std::string> run_ids(const Corpus& corpus) {
   std::vector<std::string> ids;
@@ -115,9 +124,9 @@ std::size_t run_export(const ExportArgs& args) {
     for (const ConflictRecord& r : corpus.conflicts(run)) {
       if (!filter.keeps(r)) continue;
       const std::string scene_id = cell(prefixed ? run + '/' + r.scene_id : r.scene_id);
-      write_trajectory(scenes.stream(), scene_id, r.conflict.initiator);
-      write_trajectory(scenes.stream(), scene_id, r.conflict.responder);
-      write_meta(meta.stream(), scene_id, r.conflict);
+      write_scene_rows(scenes.stream(), scene_id, r.conflict.initiator);
+      write_scene_rows(scenes.stream(), scene_id, r.conflict.responder);
+      write_meta_row(meta.stream(), scene_id, r.conflict);
       ++exported;
     }
   }

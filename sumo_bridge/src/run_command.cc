@@ -1,5 +1,6 @@
 #include "fraccol/sumo_bridge/run_command.h"
 
+#include <chrono>
 #include <exception>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/error.h"
 #include "fraccol/sumo_bridge/atomic_file.h"
+#include "fraccol/sumo_bridge/budget.h"
 #include "fraccol/sumo_bridge/corpus.h"
 #include "fraccol/sumo_bridge/run_outputs.h"
 #include "fraccol/sumo_bridge/runner.h"
@@ -23,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kExitInterrupted = 130;
+constexpr int kExitBudgetBroken = 1;
 
 // The corpus and conflicts.csv of a run, filled a conflict at a time while it runs, under
 // temporary names renamed once complete.
@@ -103,9 +106,25 @@ nlohmann::ordered_json timing_json(const RunTiming& t) {
           {"pool_wait_s", t.wait_s}};
 }
 
+// The CI gate (README "The CI gate"): checks the finished run directory against the
+// budgets, prints what broke, writes the JUnit report; kExitBudgetBroken when any broke.
+int gate(const RunArgs& args, const std::vector<Budget>& budgets, double seconds,
+         std::ostream& out) {
+  if (budgets.empty() && !args.junit) return 0;
+  JunitCase report = gate_run(args.out, budgets);
+  report.seconds = seconds;
+  for (const JunitFailure& f : report.failures) out << "budget " << f.message << '\n';
+  out << fmt::format("budgets: {} of {} held\n", budgets.size() - report.failures.size(),
+                     budgets.size());
+  if (args.junit) write_junit(*args.junit, "fraccol run", {report});
+  return report.failures.empty() ? 0 : kExitBudgetBroken;
+}
+
 }  // namespace
 
 int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& out) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<Budget> budgets = parse_budgets(args.budgets);  // before SUMO starts
   Scenario scenario =
       args.scenario ? load_scenario(*args.scenario) : default_scenario(args.source_dir);
   if (args.seed) scenario.seed = *args.seed;
@@ -153,7 +172,9 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
   write_summary_json(args.out / "summary.json", summary);
   write_summary_json(args.out / "timing.json", timing_json(result.timing));
   print_table(out, result, accumulated, summary);
-  return result.info.complete ? 0 : kExitInterrupted;
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - started;
+  const int gated = gate(args, budgets, seconds.count(), out);
+  return result.info.complete ? gated : kExitInterrupted;
 }
 
 }  // namespace fraccol::sumo_bridge

@@ -31,6 +31,10 @@ SumoPose sumo_pose_from_state(const risk::AgentState& state, double length) {
   return SumoPose{front.x(), front.y(), sumo_angle_from_heading(state.heading)};
 }
 
+double sumo_lane_pos_from_centre(double centre_pos, double length) {
+  return centre_pos + 0.5 * length;
+}
+
 risk::AgentType agent_type_from_vclass(std::string_view vclass) {
   using risk::AgentType;
   static constexpr std::array<std::pair<std::string_view, AgentType>, 9> kClasses = {{

@@ -79,6 +79,15 @@ SumoSession::~SumoSession() {
   }
 }
 
+void SumoSession::load(const std::vector<std::string>& command) {
+  try {
+    // load() takes the options without the program name.
+    libsumo::Simulation::load(std::vector<std::string>(command.begin() + 1, command.end()));
+  } catch (const std::exception& e) {
+    throw SumoError("SUMO failed to load: " + sumo_error_message(error_log_, e.what()));
+  }
+}
+
 void SumoSession::step() {
   const double t = time();
   try {

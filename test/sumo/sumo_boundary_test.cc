@@ -68,5 +68,11 @@ TEST(SumoBoundary, VehicleClassesMapToAgentTypes) {
   EXPECT_EQ(agent_type_from_vclass("taxi"), risk::AgentType::kPassenger);
 }
 
+TEST(SumoBoundary, LanePositionOfABoxCentreIsItsFrontBumper) {
+  // On a lane running east from x = 0, SUMO's lane position is the front bumper's x.
+  const risk::AgentState s = agent_state_from_sumo(0.0, SumoPose{100.0, 0.0, 90.0}, 10.0, 4.5);
+  EXPECT_DOUBLE_EQ(sumo_lane_pos_from_centre(s.x, 4.5), 100.0);
+}
+
 }  // namespace
 }  // namespace fraccol::sumo_bridge

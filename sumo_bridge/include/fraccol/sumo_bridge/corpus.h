@@ -53,4 +53,27 @@ class Corpus {
   std::unique_ptr<Writing> writing_;
 };
 
+/// A run found in more than one corpus given to merge_corpora, with identical rows.
+struct DuplicateRun {
+  std::string run_id;
+  std::filesystem::path first;   ///< the corpus it was copied from
+  std::filesystem::path second;  ///< a later corpus holding the same rows
+};
+
+struct CorpusMergeResult {
+  std::vector<std::string> run_ids;       ///< the runs of the merged corpus, in run_id order
+  std::vector<DuplicateRun> duplicates;   ///< in run_id order, then input order
+};
+
+/// Writes the corpus `out` holding every run of `inputs` (corpus files, any number), copied
+/// row for row with ATTACH + INSERT … SELECT, runs in run_id order and each run's rows in
+/// their stored order: the same runs give the same file content (`sqlite3 .dump`) however
+/// they were split among the inputs. A run in several inputs is copied once when its rows
+/// (runs, conflicts, outcomes, trajectories) are identical and listed in `duplicates`; when
+/// they differ it is risk::InputError naming both files. `out` is written under a temporary
+/// name and renamed once complete. Throws std::runtime_error when an input is not a corpus
+/// of this schema version or on I/O failure.
+CorpusMergeResult merge_corpora(const std::vector<std::filesystem::path>& inputs,
+                                const std::filesystem::path& out);
+
 }  // namespace fraccol::sumo_bridge

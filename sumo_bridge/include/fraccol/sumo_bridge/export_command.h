@@ -11,7 +11,12 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
+#include <string_view>
+
+#include "fraccol/risk/conflict.h"
+#include "fraccol/risk/severity.h"
 
 #include "fraccol/sumo_bridge/conflict_filter.h"
 
@@ -32,6 +37,17 @@ struct ExportArgs {
 /// The filter of the flags; risk::InputError naming the flag (field "--type", …) and the
 /// allowed values on an unknown name or a min-fc outside [0, 1].
 ConflictFilter parse_export_filter(const ExportArgs& args);
+
+/// The SCENES.csv and META.csv headers this command writes (README "Formats").
+std::string_view scenes_csv_header();
+std::string_view meta_csv_header();
+/// One agent's SCENES.csv rows, 17 significant digits (also used by `fraccol benchmark`).
+void write_scene_rows(std::ostream& out, const std::string& scene_id, const risk::Trajectory& agent);
+/// One META.csv row fixing initiator, responder, PoR and conflict type; gt_severity is left
+/// empty when not given.
+void write_meta_row(std::ostream& out, const std::string& scene_id,
+                    const risk::ConflictCase& conflict,
+                    std::optional<risk::Level> gt_severity = std::nullopt);
 
 /// Writes args.scenes and args.meta atomically and returns the number of conflicts
 /// exported. risk::InputError when DIR holds no readable corpus, a flag is bad or the --run

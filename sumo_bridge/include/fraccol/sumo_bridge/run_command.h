@@ -26,11 +26,15 @@ struct RunArgs {
   std::vector<std::string> sumo_args;             ///< appended to the scenario's sumo_args
   std::optional<std::string> release;             ///< overrides the scenario's release
   ConflictFilterText keep;                        ///< --keep-*: conflicts to keep (default all)
+  std::vector<std::string> budgets;               ///< --budget texts (budget.h), checked first
+  std::optional<std::filesystem::path> junit;     ///< --junit: JUnit XML report of the gate
 };
 
-/// Runs and writes every output; prints a short table on `out`. Returns the exit code:
-/// 0, or 130 when `stop` ended the run early (outputs then say "complete": false).
-/// Throws risk::InputError (exit 2) and SumoError (exit 3).
+/// Runs and writes every output; prints a short table on `out`; then gates the run
+/// directory against the budgets and writes the JUnit report (one case). Returns the exit
+/// code: 0; 1 when a budget is broken; 130 when `stop` ended the run early (outputs then
+/// say "complete": false; this wins over 1). Throws risk::InputError (exit 2; a bad budget
+/// before SUMO starts) and SumoError (exit 3).
 int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& out);
 
 }  // namespace fraccol::sumo_bridge

@@ -17,6 +17,7 @@ namespace fraccol::sumo_bridge {
 struct Trigger {
   std::optional<double> time;        ///< at this simulation time [s]
   std::optional<double> ads_within;  ///< when the ADS is within this distance [m]
+  bool operator==(const Trigger&) const = default;
 };
 
 /// What it does then (exactly one is set).
@@ -25,6 +26,7 @@ struct Action {
   std::optional<int> lane_change;       ///< change by this many lanes (+1 left, −1 right)
   double lane_change_duration = 2.0;    ///< [s]
   std::optional<double> speed;          ///< hold this speed, ignoring right of way [m/s]
+  bool operator==(const Action&) const = default;
 };
 
 /// A vehicle or person inserted by the scenario to initiate a conflict.
@@ -42,6 +44,7 @@ struct ScriptedInitiator {
   Trigger trigger;
   Action action;              ///< a person has none or a speed
   std::size_t line = 0;       ///< where it is defined, for messages
+  bool operator==(const ScriptedInitiator&) const = default;
 };
 
 struct AdsConfig {
@@ -55,6 +58,7 @@ struct AdsConfig {
   std::string depart_speed = "max";
   std::string policy = "sumo";       ///< "sumo" or "idm"
   std::map<std::string, double> params;  ///< policy parameters
+  bool operator==(const AdsConfig&) const = default;
 };
 
 struct Scenario {
@@ -74,6 +78,7 @@ struct Scenario {
   AdsConfig ads;
   std::vector<ScriptedInitiator> initiators;
   std::vector<std::string> sumo_args;      ///< extra SUMO options, appended verbatim
+  bool operator==(const Scenario&) const = default;
 };
 
 /// Loads and validates a scenario file. Relative paths are relative to the file.
@@ -83,6 +88,10 @@ Scenario load_scenario(const std::filesystem::path& file);
 /// scenario names, never writes.
 Scenario parse_scenario(const std::string& yaml, const std::string& name,
                         const std::filesystem::path& base_dir);
+/// The scenario as scenario-file text (absolute paths as stored) that parse_scenario reads
+/// back to an equal Scenario, up to `file` and the initiators' `line`. With a sumocfg, only
+/// the additional files after the configuration's are written.
+std::string scenario_yaml(const Scenario& scenario);
 /// The text of scenarios/default.yaml, embedded at build time (default_scenario.cc.in).
 const std::string& default_scenario_yaml();
 /// The embedded default scenario (scenarios/default.yaml), with paths resolved against

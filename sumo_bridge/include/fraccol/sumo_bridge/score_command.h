@@ -1,22 +1,48 @@
 #pragma once
-// `fraccol score`: offline scoring of a scene file into RESULTS.csv (README "Formats").
+// `fraccol score`: offline scoring of a scene file into RESULTS.csv (README "Formats"), and
+// the scene loop it shares with `fraccol verify` (read a scene, apply its meta row, score it).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
+#include <string>
 
+#include "fraccol/risk/conflict.h"
 #include "fraccol/risk/rollout_kernel.h"
+#include "fraccol/risk/scene_reader.h"
 #include "fraccol/risk/scorer.h"
 
 namespace fraccol::sumo_bridge {
 
-struct ScoreArgs {
+/// What the scene loop reads and how it scores.
+struct ScoreInputs {
   std::filesystem::path scenes;
   std::optional<std::filesystem::path> meta;
   std::optional<std::filesystem::path> model;  ///< nullopt: the embedded default model
-  std::filesystem::path out;
   risk::ScoreOptions options;
+  /// Every scene needs a meta row with gt_severity (`fraccol verify`); checked before the
+  /// scene is scored.
+  bool require_gt = false;
+  bool keep_rollouts = false;  ///< fill ConflictScore::rollouts (every grid point's outcome)
+};
+
+struct ScoreArgs : ScoreInputs {
+  std::filesystem::path out;
+  /// Also write every rollout to this CSV: scene_id,hrt,jerk,decel,weight,level,t_contact,
+  /// delta_v, one row per grid point of each scene.
+  std::optional<std::filesystem::path> rollouts;
   bool json = false;  ///< print the JSON summary on stdout
 };
+
+/// Called once per scene, in file order: the conflict as scored, its score and its meta row
+/// (nullptr when the meta file has none for it).
+using ScoredSceneVisitor = std::function<void(
+    const risk::ConflictCase& conflict, const risk::ConflictScore& score, const risk::SceneMeta* meta)>;
+
+/// Reads the scenes one at a time, applies their meta rows (roles, PoR, type), scores each
+/// with the model and hands it to `visit`. Throws risk::InputError on bad input, including a
+/// meta row for a scene the scene file does not have (after the last scene).
+void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit);
 
 /// Scores every scene; writes `out` atomically. Throws risk::InputError on bad input (no
 /// output file is left behind). Returns the JSON summary.

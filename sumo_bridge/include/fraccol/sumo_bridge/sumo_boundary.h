@@ -27,6 +27,10 @@ risk::AgentState agent_state_from_sumo(double t, const SumoPose& pose, double sp
 /// The inverse: the pose SUMO would report for a state (e.g. to place an agent).
 SumoPose sumo_pose_from_state(const risk::AgentState& state, double length);
 
+/// Lane position SUMO uses for an agent (its front bumper, e.g. a vehicle's departPos) whose
+/// box centre is `centre_pos` metres along a straight lane.
+double sumo_lane_pos_from_centre(double centre_pos, double length);
+
 /// SUMO vehicle class → fraccol agent type ("passenger", "truck", "bus", "motorcycle",
 /// "bicycle", "pedestrian" and their relatives; anything else counts as a passenger car).
 risk::AgentType agent_type_from_vclass(std::string_view vclass);

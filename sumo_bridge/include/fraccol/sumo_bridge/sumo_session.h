@@ -34,6 +34,10 @@ class SumoSession {
   SumoSession(const SumoSession&) = delete;
   SumoSession& operator=(const SumoSession&) = delete;
 
+  /// Replaces the simulation with a new one from `command` (same form as for the
+  /// constructor, program name first) in this process (libsumo Simulation::load), e.g. one
+  /// short episode after another. Throws SumoError with SUMO's message.
+  void load(const std::vector<std::string>& command);
   /// Advances one step; throws SumoError.
   void step();
   double time() const;

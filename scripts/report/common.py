@@ -1,0 +1,73 @@
+"""What the report figures share: the loss levels and their colours, and reading a corpus.
+
+Level colours follow the paper's HRT build-up figure (fig:FCS_buildup): L0 red, L1 orange,
+L2 yellow, no collision green. The corpus schema is documented at the top of
+sumo_bridge/src/corpus.cc; RESULTS.csv and the rollouts CSV in the README ("Formats") and in
+sumo_bridge/include/fraccol/sumo_bridge/score_command.h.
+"""
+import sqlite3
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import pandas as pd  # noqa: E402
+
+LEVELS = ["L0", "L1", "L2", "none"]
+COLLISION_LEVELS = LEVELS[:3]
+COLOURS = {"L0": "#d62728", "L1": "#ff7f0e", "L2": "#f2c200", "none": "#2ca02c"}
+NAMES = {"L0": "L0 severe", "L1": "L1 injury", "L2": "L2 property damage",
+         "none": "no collision"}
+AGENT_COLOURS = {"initiator": "#1f4e9c", "responder": "#444444"}
+DPI = 110
+
+
+def read_conflicts(db):
+    """Every conflict of a corpus with its PMF as columns p_L0, p_L1, p_L2, p_none."""
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
+        conflicts = pd.read_sql_query(
+            "SELECT run_id, scene_id, conflict_type, initiator, responder, initiator_type,"
+            " responder_type, por, ads_role, ads_severity, fc FROM conflicts"
+            " ORDER BY run_id, scene_id", con)
+        outcomes = pd.read_sql_query("SELECT run_id, scene_id, level, probability FROM outcomes",
+                                     con)
+    if outcomes.empty:
+        return conflicts.assign(**{f"p_{lv}": 0.0 for lv in LEVELS})
+    pmf = outcomes.pivot(index=["run_id", "scene_id"], columns="level", values="probability")
+    pmf = pmf.reindex(columns=LEVELS, fill_value=0.0).add_prefix("p_").reset_index()
+    return conflicts.merge(pmf, on=["run_id", "scene_id"], how="left")
+
+
+def read_trajectories(db, run_id, scene_id):
+    """The two agents' windows of one conflict, ordered by role and sample."""
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
+        return pd.read_sql_query(
+            "SELECT agent_id, role, agent_type, length, width, t, x, y, heading, speed"
+            " FROM trajectories WHERE run_id = ? AND scene_id = ? ORDER BY role, seq",
+            con, params=(run_id, scene_id))
+
+
+def corpus_key(scene_id, run_ids):
+    """(run_id, scene_id) in the corpus of an exported scene id: `fraccol export` keeps the
+    run's scene id when the corpus holds one run and writes "<run_id>/<scene_id>" otherwise."""
+    if len(run_ids) == 1:
+        return run_ids[0], scene_id
+    run_id, _, scene = scene_id.rpartition("/")
+    return run_id, scene
+
+
+def read_rollouts(path):
+    """The rollouts CSV of `fraccol score --rollouts` (hrt `inf` reads as infinity)."""
+    return pd.read_csv(path, dtype={"scene_id": str, "level": str}, keep_default_na=False,
+                       na_values=[""])
+
+
+def read_results(path):
+    """A RESULTS.csv of `fraccol score`."""
+    return pd.read_csv(path, dtype={"scene_id": str, "initiator": str, "responder": str},
+                       keep_default_na=False, na_values=[""])
+
+
+def top_by_fc(results, n):
+    """The n conflicts of largest fc (file order among equal fc)."""
+    return results.sort_values("fc", ascending=False, kind="stable").head(n)

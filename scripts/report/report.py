@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""DIR/report.html: every figure of a run, sweep or verify directory in one self-contained
+page (PNGs embedded as base64 data URIs), a section per figure and a caption each.
+
+    report.py DIR [--top N]
+
+Uses what DIR holds:
+  corpus.sqlite                         overview, fractional collisions by type and ADS role,
+                                        bird's-eye views (birdseye.py, by_type_role.py)
+  summary.json                          by type and role when there is no corpus
+  table.png, table.txt, table.csv       the aggregate table of `fraccol verify`
+  report/results.csv, report/rollouts.csv
+                                        HRT build-up per conflict (hrt_buildup.py); written
+                                        by `fraccol report`, which then calls this script
+Per-conflict figures are drawn for the N conflicts of largest fc (default 12). The page sets
+data-images-ok="loaded/total" on <body> once loaded (for the headless-browser test).
+"""
+import argparse
+import base64
+import glob
+import html
+import os
+import sqlite3
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import pandas as pd  # noqa: E402
+
+import birdseye  # noqa: E402
+import by_type_role  # noqa: E402
+import common  # noqa: E402
+import hrt_buildup  # noqa: E402
+
+STYLE = """
+body { font-family: sans-serif; max-width: 1250px; margin: 1.5em auto; color: #222; }
+h1 { font-size: 1.5em; } h2 { font-size: 1.2em; border-bottom: 1px solid #ccc; }
+h3 { font-size: 1.05em; margin-bottom: 0.3em; }
+.row { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+figure { margin: 0.5em 0; flex: 1 1 560px; max-width: 100%; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-size: 0.85em; color: #444; margin-top: 0.3em; }
+table { border-collapse: collapse; font-size: 0.9em; }
+td, th { border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: right; }
+.legend span { display: inline-block; padding: 0.1em 0.6em; margin-right: 0.4em; }
+"""
+
+IMAGES_OK = """
+<script>
+window.addEventListener("load", function () {
+  var images = document.images, ok = 0;
+  for (var i = 0; i < images.length; i++) {
+    if (images[i].complete && images[i].naturalWidth > 0) ok++;
+  }
+  document.body.setAttribute("data-images-ok", ok + "/" + images.length);
+});
+</script>
+"""
+
+
+def figure(png, caption):
+    with open(png, "rb") as f:
+        data = base64.b64encode(f.read()).decode("ascii")
+    return (f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(caption)}">'
+            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+
+
+def overview(db):
+    """One paragraph on the corpus: runs, conflicts, expected collisions by level."""
+    conflicts = common.read_conflicts(db)
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:
+        runs = pd.read_sql_query("SELECT run_id, sim_seconds, ads_distance_km FROM runs", con)
+    levels = ", ".join(f"{lv} {conflicts[f'p_{lv}'].sum():.3f}" for lv in common.COLLISION_LEVELS)
+    return (f"<p>{len(runs)} run(s) ({html.escape(', '.join(runs['run_id'].head(8)))}"
+            f"{', …' if len(runs) > 8 else ''}), {runs['sim_seconds'].sum():.0f} s simulated, "
+            f"ADS distance {runs['ads_distance_km'].sum():.2f} km, {len(conflicts)} conflicts. "
+            f"Expected collisions (sum of fractional collisions): {levels}; total "
+            f"{conflicts[[f'p_{lv}' for lv in common.COLLISION_LEVELS]].to_numpy().sum():.3f}."
+            f"</p>")
+
+
+def legend():
+    return '<p class="legend">' + "".join(
+        f'<span style="background:{common.COLOURS[lv]}">{html.escape(common.NAMES[lv])}</span>'
+        for lv in common.LEVELS) + "</p>"
+
+
+def table_section(directory):
+    """The aggregate table of `fraccol verify`: table.png, then table.txt (with the bootstrap
+    intervals of the totals), or else table.csv."""
+    png, csv = os.path.join(directory, "table.png"), os.path.join(directory, "table.csv")
+    text = os.path.join(directory, "table.txt")
+    parts = []
+    if os.path.isfile(png):
+        parts.append(figure(png, "The aggregate table laid out as the paper's Table 1: "
+                                 "fractional collisions, ground truth and the no-reaction model, "
+                                 "each split by whether the ground truth collided, by level."))
+    if os.path.isfile(text):
+        with open(text, encoding="utf-8") as f:
+            parts.append(f"<pre>{html.escape(f.read())}</pre>")
+    elif os.path.isfile(csv):
+        parts.append(pd.read_csv(csv, keep_default_na=False).to_html(index=False,
+                                                                      float_format="%.3f"))
+    return "<h2>Aggregate table</h2>" + "".join(parts) if parts else ""
+
+
+def conflict_sections(directory, out_dir, db, top):
+    """HRT build-up and bird's-eye figures of the `top` conflicts of largest fc."""
+    results_csv = os.path.join(out_dir, "results.csv")
+    rollouts_csv = os.path.join(out_dir, "rollouts.csv")
+    if not os.path.isfile(results_csv):
+        return ""
+    results = common.read_results(results_csv)
+    rollouts = common.read_rollouts(rollouts_csv) if os.path.isfile(rollouts_csv) else None
+    figures = {}
+    if rollouts is not None:
+        for scene, png, caption in hrt_buildup.plot_top(results, rollouts, out_dir, top):
+            figures.setdefault(scene, []).append((png, caption))
+    if db:
+        for scene, png, caption in birdseye.plot_top(db, results, rollouts, out_dir, top):
+            figures.setdefault(scene, []).append((png, caption))
+    total = len(common.read_conflicts(db)) if db else len(results)
+    parts = [f"<h2>Conflicts: the {min(top, len(results))} of largest fractional collision "
+             f"(of {total})</h2>"]
+    for _, r in common.top_by_fc(results, top).iterrows():
+        if r["scene_id"] not in figures:
+            continue
+        parts.append(f"<h3>{html.escape(r['scene_id'])}: {html.escape(r['conflict_type'])}, "
+                     f"fc {r['fc']:.3f}</h3><div class=\"row\">"
+                     + "".join(figure(png, caption) for png, caption in figures[r["scene_id"]])
+                     + "</div>")
+    return "".join(parts)
+
+
+def build(directory, top):
+    out_dir = os.path.join(directory, "report")
+    os.makedirs(out_dir, exist_ok=True)
+    for stale in glob.glob(os.path.join(out_dir, "*.png")):
+        os.remove(stale)
+    db = os.path.join(directory, "corpus.sqlite")
+    db = db if os.path.isfile(db) else None
+    summary = os.path.join(directory, "summary.json")
+    body = [f"<h1>fraccol report: {html.escape(os.path.basename(os.path.abspath(directory)))}"
+            f"</h1>", legend()]
+    if db:
+        body.append(overview(db))
+    body.append(table_section(directory))
+    source = db or (summary if os.path.isfile(summary) else None)
+    if source:
+        by_type, by_role = by_type_role.totals(source)
+        png = os.path.join(out_dir, "by_type_role.png")
+        body.append("<h2>Fractional collisions by conflict type and ADS role</h2>"
+                    + (figure(png, by_type_role.plot(by_type, by_role, png)) if len(by_type)
+                       else "<p>No conflicts.</p>"))
+    body.append(conflict_sections(directory, out_dir, db, top))
+    page = ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<title>fraccol report</title><style>{STYLE}</style></head>\n<body>\n"
+            + "\n".join(part for part in body if part) + IMAGES_OK + "</body></html>\n")
+    target = os.path.join(directory, "report.html")
+    temp = target + ".tmp"
+    with open(temp, "w", encoding="utf-8") as f:
+        f.write(page)
+    os.replace(temp, target)
+    return target
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("dir")
+    parser.add_argument("--top", type=int, default=12)
+    a = parser.parse_args()
+    print(build(a.dir, a.top))
+
+
+if __name__ == "__main__":
+    main()

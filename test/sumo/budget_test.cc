@@ -1,0 +1,464 @@
+// Budgets of the CI gate: parsing (every bad text names what is wrong), evaluation against
+// a summary.json, the conflicts named for each kind of group, gate_run on a run directory,
+// and `fraccol run --budget --junit` end to end.
+#include "fraccol/sumo_bridge/budget.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "fraccol/risk/error.h"
+#include "fraccol/sumo_bridge/corpus.h"
+#include "fraccol/sumo_bridge/run_outputs.h"
+#include "conflict_records.h"
+#include "test_dir.h"
+
+namespace fraccol::sumo_bridge {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+using risk::ConflictType;
+using risk::Level;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const risk::InputError& e) {
+    EXPECT_EQ(e.field(), "--budget");
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+std::string parse_error(const std::string& text) {
+  return error_of([&] { parse_budgets({text}); });
+}
+
+// ---- parsing -------------------------------------------------------------------------------
+
+TEST(BudgetParse, ReadsPathOperatorAndLimitWithBlanksAround) {
+  const std::vector<Budget> b = parse_budgets(
+      {"ads_initiated.fc.L1<=0.2", " fc.total < 1e-3 ", "conflicts>=2", "teleports>0",
+       "by_type.cut_in.fc.L0==0"});
+  ASSERT_EQ(b.size(), 5u);
+  EXPECT_EQ(b[0].path, (std::vector<std::string>{"ads_initiated", "fc", "L1"}));
+  EXPECT_EQ(b[0].op, BudgetOp::kLessEqual);
+  EXPECT_EQ(b[0].limit, 0.2);
+  EXPECT_EQ(b[1].text, "fc.total < 1e-3");
+  EXPECT_EQ(b[1].path, (std::vector<std::string>{"fc", "total"}));
+  EXPECT_EQ(b[1].op, BudgetOp::kLess);
+  EXPECT_EQ(b[1].limit, 1e-3);
+  EXPECT_EQ(b[2].op, BudgetOp::kGreaterEqual);
+  EXPECT_EQ(b[2].limit, 2.0);
+  EXPECT_EQ(b[3].op, BudgetOp::kGreater);
+  EXPECT_EQ(b[4].op, BudgetOp::kEqual);
+  EXPECT_EQ(b[4].path, (std::vector<std::string>{"by_type", "cut_in", "fc", "L0"}));
+}
+
+TEST(BudgetParse, NoOperator) {
+  EXPECT_EQ(parse_error("fc.total 1.0"),
+            "<input>: field '--budget': budget 'fc.total 1.0': no operator; expected PATH OP "
+            "NUMBER with OP one of <=, <, >=, >, ==, e.g. fc.total<=1.0");
+}
+
+TEST(BudgetParse, SingleEqualsIsNoOperator) {
+  EXPECT_EQ(parse_error("conflicts=3"),
+            "<input>: field '--budget': budget 'conflicts=3': '=' is not an operator; use one "
+            "of <=, <, >=, >, ==");
+}
+
+TEST(BudgetParse, NoPath) {
+  EXPECT_EQ(parse_error("<=1"),
+            "<input>: field '--budget': budget '<=1': no path before the operator, e.g. "
+            "fc.total<=1.0");
+}
+
+TEST(BudgetParse, EmptyPathPart) {
+  EXPECT_EQ(parse_error("fc..total<=1"),
+            "<input>: field '--budget': budget 'fc..total<=1': empty part in the path "
+            "'fc..total'");
+}
+
+TEST(BudgetParse, UnknownPathRoot) {
+  EXPECT_EQ(parse_error("fcc.total<=1"),
+            "<input>: field '--budget': budget 'fcc.total<=1': unknown path root 'fcc'; the "
+            "roots of summary.json are conflicts, filtered_out, fc, p_none, ads_initiated, "
+            "agent_initiated, by_type, by_role, ads_distance_km, sim_seconds, step_length, "
+            "teleports, sumo_collisions, ads");
+}
+
+TEST(BudgetParse, UnknownConflictType) {
+  EXPECT_EQ(parse_error("by_type.cutin.fc.L0<=0"),
+            "<input>: field '--budget': budget 'by_type.cutin.fc.L0<=0': unknown conflict type "
+            "'cutin' (the 32 snake_case types of taxonomy.md, e.g. cut_in, "
+            "rear_end_lead_stopped)");
+}
+
+TEST(BudgetParse, UnknownAdsRole) {
+  EXPECT_EQ(parse_error("by_role.victim.count<=0"),
+            "<input>: field '--budget': budget 'by_role.victim.count<=0': unknown ADS role "
+            "'victim' (initiator, responder, neither)");
+}
+
+TEST(BudgetParse, LimitThatIsNotANumber) {
+  for (const std::string limit : {"abc", "1.0x", "", "nan", "inf", "0x10", "1,5"}) {
+    const std::string text = "fc.total<=" + limit;
+    EXPECT_EQ(parse_error(text), "<input>: field '--budget': budget '" + text +
+                                     "': the limit '" + limit + "' is not a number");
+  }
+  EXPECT_EQ(parse_error("fc.total<=<=1"),
+            "<input>: field '--budget': budget 'fc.total<=<=1': the limit '<=1' is not a number");
+}
+
+TEST(BudgetParse, GroupsFollowThePath) {
+  const auto group = [](const std::string& text) { return parse_budgets({text}).front().group; };
+  const auto all = group("fc.total<=1");
+  ASSERT_TRUE(all);
+  EXPECT_TRUE(all->conflicts.empty());
+  EXPECT_FALSE(all->count);
+  EXPECT_FALSE(all->level);
+  const auto ads = group("ads_initiated.fc.L1<=1");
+  ASSERT_TRUE(ads);
+  EXPECT_EQ(ads->conflicts.roles, std::vector{AdsRole::kInitiator});
+  EXPECT_EQ(ads->level, Level::kL1);
+  const auto human = group("agent_initiated.fc_human.L0<=1");
+  ASSERT_TRUE(human);
+  EXPECT_EQ(human->conflicts.roles, std::vector{AdsRole::kResponder});
+  EXPECT_EQ(human->level, Level::kL0);
+  const auto type = group("by_type.cut_in.count<=1");
+  ASSERT_TRUE(type);
+  EXPECT_EQ(type->conflicts.types, std::vector{ConflictType::kCutIn});
+  EXPECT_TRUE(type->count);
+  const auto role = group("by_role.neither.fc.L2<=1");
+  ASSERT_TRUE(role);
+  EXPECT_EQ(role->conflicts.roles, std::vector{AdsRole::kNeither});
+  EXPECT_EQ(role->level, Level::kL2);
+  EXPECT_TRUE(group("conflicts<=1")->count);
+  // Numbers that sum no conflicts.
+  EXPECT_FALSE(group("teleports<=0"));
+  EXPECT_FALSE(group("agent_initiated.human_better<=0"));
+  EXPECT_FALSE(group("agent_initiated.ads_outcomes.L0<=0"));
+  EXPECT_FALSE(group("ads.insertion_delay<=1"));
+}
+
+TEST(BudgetParse, PathThatIsNoNumberOfASummary) {
+  for (const std::string path : {"fc.totl", "fc", "fc.none", "agent_initiated.fc.L0",
+                                 "by_type.cut_in", "by_role.neither.fc", "teleports.x",
+                                 "ads.inserted", "agent_initiated.ads_outcomes.L3"}) {
+    const std::string text = path + "<=1";
+    EXPECT_EQ(parse_error(text),
+              "<input>: field '--budget': budget '" + text + "': '" + path +
+                  "' is not a number of a run's summary.json; e.g. fc.total, fc.L0, "
+                  "ads_initiated.fc.L1, agent_initiated.fc_human.total, by_type.cut_in.count, "
+                  "by_role.responder.fc.L2, conflicts, teleports");
+  }
+}
+
+// ---- evaluation ----------------------------------------------------------------------------
+
+// A summary.json written by hand, in the shape of run_outputs.h.
+const ordered_json kSummary = ordered_json::parse(R"({
+  "run_id": "default-b-s2", "scenario": "default", "conflicts": 4, "filtered_out": 1,
+  "fc": {"L0": 0.125, "L1": 0.5, "L2": 0.25, "total": 0.875}, "p_none": 3.125,
+  "ads_initiated": {"count": 1, "fc": {"L0": 0.0, "L1": 0.5, "L2": 0.0, "total": 0.5}},
+  "agent_initiated": {"count": 2, "fc_human": {"L0": 0.125, "L1": 0.0, "L2": 0.25, "total": 0.375},
+                      "ads_outcomes": {"L0": 0, "L1": 1, "L2": 0, "none": 1}, "human_better": 1},
+  "by_type": {"cut_in": {"count": 2, "fc": {"L0": 0.125, "L1": 0.0, "L2": 0.0, "total": 0.125}}},
+  "by_role": {"initiator": {"count": 1, "fc": {"L0": 0, "L1": 0.5, "L2": 0, "total": 0.5}}},
+  "teleports": 3, "sim_seconds": null, "ads": {"inserted": true, "removed": ""},
+  "complete": true})");
+
+double value_of(const std::string& text) {
+  return budget_value(parse_budgets({text}).front(), kSummary);
+}
+
+TEST(BudgetValue, ReadsTheNumberAtThePath) {
+  EXPECT_EQ(value_of("fc.total<=1"), 0.875);
+  EXPECT_EQ(value_of("fc.L0<=1"), 0.125);
+  EXPECT_EQ(value_of("ads_initiated.fc.L1<=1"), 0.5);
+  EXPECT_EQ(value_of("agent_initiated.fc_human.total<=1"), 0.375);
+  EXPECT_EQ(value_of("agent_initiated.ads_outcomes.L1<=1"), 1.0);
+  EXPECT_EQ(value_of("by_type.cut_in.count<=1"), 2.0);
+  EXPECT_EQ(value_of("conflicts<=1"), 4.0);
+  EXPECT_EQ(value_of("teleports<=1"), 3.0);
+}
+
+TEST(BudgetValue, ATypeTheRunNeverSawIsZero) {
+  EXPECT_EQ(value_of("by_type.head_on.fc.L0<=0"), 0.0);
+  EXPECT_EQ(value_of("by_type.head_on.count<=0"), 0.0);
+}
+
+TEST(BudgetValue, OperatorsAtTheBoundary) {
+  const auto holds = [](const std::string& text) {
+    const Budget b = parse_budgets({text}).front();
+    return budget_holds(b, budget_value(b, kSummary));
+  };
+  EXPECT_TRUE(holds("fc.total<=0.875"));
+  EXPECT_FALSE(holds("fc.total<0.875"));
+  EXPECT_TRUE(holds("fc.total>=0.875"));
+  EXPECT_FALSE(holds("fc.total>0.875"));
+  EXPECT_TRUE(holds("fc.total==0.875"));
+  EXPECT_FALSE(holds("fc.total==0.87"));
+  EXPECT_FALSE(holds("fc.total<=0.87"));
+  EXPECT_TRUE(holds("fc.total>0.87"));
+}
+
+TEST(BudgetValue, APathNotInTheSummaryNamesTheBudget) {
+  const auto error = [](const std::string& text) {
+    return error_of([&] { value_of(text); });
+  };
+  EXPECT_EQ(error("by_role.responder.fc.L0<=0"),
+            "summary.json: field '--budget': budget 'by_role.responder.fc.L0<=0': "
+            "by_role.responder.fc.L0 is not in the summary (no 'responder' in 'by_role'; "
+            "there: initiator)");
+  EXPECT_EQ(error("sumo_collisions<=0"),
+            "summary.json: field '--budget': budget 'sumo_collisions<=0': sumo_collisions is "
+            "not in the summary (no 'sumo_collisions' in 'the summary'; there: run_id, "
+            "scenario, conflicts, filtered_out, fc, p_none, ads_initiated, agent_initiated, "
+            "by_type, by_role, teleports, sim_seconds, ads, complete)");
+  EXPECT_EQ(error("sim_seconds<=1"),
+            "summary.json: field '--budget': budget 'sim_seconds<=1': sim_seconds is not a "
+            "number in the summary (it is null)");
+  EXPECT_EQ(error("ads.insertion_delay<=1"),
+            "summary.json: field '--budget': budget 'ads.insertion_delay<=1': "
+            "ads.insertion_delay is not in the summary (no 'insertion_delay' in 'ads'; there: "
+            "inserted, removed)");
+}
+
+// ---- culprits ------------------------------------------------------------------------------
+
+ConflictRecord record(const std::string& id, ConflictType type, AdsRole role,
+                      std::array<double, 4> pmf) {
+  return test::conflict_record(id, type, role, pmf);
+}
+
+// fc: c1 0.6, c2 0.25, c3 0, c4 0.6 (ties with c1: given order kept), c5 0.9.
+std::vector<ConflictRecord> five_conflicts() {
+  return {
+      record("c1", ConflictType::kRearEndLeadStopped, AdsRole::kResponder, {0.1, 0.2, 0.3, 0.4}),
+      record("c2", ConflictType::kCutIn, AdsRole::kInitiator, {0.0, 0.0, 0.25, 0.75}),
+      record("c3", ConflictType::kCutIn, AdsRole::kNeither, {0.0, 0.0, 0.0, 1.0}),
+      record("c4", ConflictType::kCutIn, AdsRole::kResponder, {0.5, 0.1, 0.0, 0.4}),
+      record("c5", ConflictType::kLeftTurnAcrossPathOpposite, AdsRole::kInitiator,
+             {0.0, 0.7, 0.2, 0.1})};
+}
+
+struct Named {
+  std::string id;
+  double contribution;
+  // The same conflict, its contribution to rounding (0.1 + 0.2 + 0.3 is not 0.6).
+  bool operator==(const Named& o) const {
+    return id == o.id && std::abs(contribution - o.contribution) < 1e-12;
+  }
+};
+std::ostream& operator<<(std::ostream& os, const Named& n) {
+  return os << n.id << ":" << n.contribution;
+}
+
+std::vector<Named> culprits_of(const std::string& text) {
+  const Budget b = parse_budgets({text}).front();
+  EXPECT_TRUE(b.group) << text;
+  std::vector<Named> out;
+  for (const Culprit& c : group_culprits(*b.group, five_conflicts())) {
+    out.push_back({c.scene_id, c.contribution});
+  }
+  return out;
+}
+
+TEST(BudgetCulprits, EveryConflictForFcLargestContributionFirst) {
+  using N = std::vector<Named>;
+  EXPECT_EQ(culprits_of("fc.total<=0"), (N{{"c5", 0.9}, {"c1", 0.6}, {"c4", 0.6}, {"c2", 0.25}}));
+  EXPECT_EQ(culprits_of("fc.L0<=0"), (N{{"c4", 0.5}, {"c1", 0.1}}));
+  EXPECT_EQ(culprits_of("fc.L2<=0"), (N{{"c1", 0.3}, {"c2", 0.25}, {"c5", 0.2}}));
+}
+
+TEST(BudgetCulprits, AdsInitiatedAreTheAdsInitiators) {
+  using N = std::vector<Named>;
+  EXPECT_EQ(culprits_of("ads_initiated.fc.L1<=0"), (N{{"c5", 0.7}}));  // c2 has no L1
+  EXPECT_EQ(culprits_of("ads_initiated.fc.total<=0"), (N{{"c5", 0.9}, {"c2", 0.25}}));
+}
+
+TEST(BudgetCulprits, AgentInitiatedAreTheAdsResponders) {
+  using N = std::vector<Named>;
+  EXPECT_EQ(culprits_of("agent_initiated.fc_human.total<=0"), (N{{"c1", 0.6}, {"c4", 0.6}}));
+  EXPECT_EQ(culprits_of("agent_initiated.fc_human.L1<=0"), (N{{"c1", 0.2}, {"c4", 0.1}}));
+}
+
+TEST(BudgetCulprits, ByTypeAndByRole) {
+  using N = std::vector<Named>;
+  EXPECT_EQ(culprits_of("by_type.cut_in.fc.total<=0"), (N{{"c4", 0.6}, {"c2", 0.25}}));
+  EXPECT_EQ(culprits_of("by_type.cut_in.fc.L0<=0"), (N{{"c4", 0.5}}));
+  EXPECT_EQ(culprits_of("by_role.initiator.fc.L2<=0"), (N{{"c2", 0.25}, {"c5", 0.2}}));
+  EXPECT_TRUE(culprits_of("by_role.neither.fc.total<=0").empty());
+}
+
+TEST(BudgetCulprits, CountsNameEveryConflictCountedZerosIncluded) {
+  using N = std::vector<Named>;
+  EXPECT_EQ(culprits_of("conflicts<=0"),
+            (N{{"c5", 0.9}, {"c1", 0.6}, {"c4", 0.6}, {"c2", 0.25}, {"c3", 0.0}}));
+  EXPECT_EQ(culprits_of("by_type.cut_in.count<=0"), (N{{"c4", 0.6}, {"c2", 0.25}, {"c3", 0.0}}));
+  EXPECT_EQ(culprits_of("by_role.neither.count<=0"), (N{{"c3", 0.0}}));
+  EXPECT_EQ(culprits_of("agent_initiated.count<=0"), (N{{"c1", 0.6}, {"c4", 0.6}}));
+}
+
+TEST(BudgetCulprits, TheListIsCappedWithTheNumberLeftOut) {
+  std::vector<Culprit> many;
+  for (int i = 0; i < 12; ++i) {
+    many.push_back({"c" + std::to_string(i), ConflictType::kCutIn, AdsRole::kResponder, 0.5});
+  }
+  EXPECT_EQ(culprit_list(many, 2), "c0 cut_in (responder) 0.5, c1 cut_in (responder) 0.5, and 10 more");
+  EXPECT_EQ(culprit_list(std::vector<Culprit>(many.begin(), many.begin() + 2), 2, "; "),
+            "c0 cut_in (responder) 0.5; c1 cut_in (responder) 0.5");
+  EXPECT_EQ(culprit_list({}), "none");
+}
+
+// ---- gate_run ------------------------------------------------------------------------------
+
+fs::path run_dir_with(const std::vector<ConflictRecord>& conflicts) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  RunInfo run;
+  run.run_id = "mixed-b-s7";
+  run.scenario = "mixed";
+  run.release = "b";
+  run.seed = 7;
+  run.teleports = 3;
+  run.complete = true;
+  Corpus(dir / "corpus.sqlite").add_run(run, conflicts);
+  write_summary_json(dir / "summary.json", run_summary(run, conflicts));
+  return dir;
+}
+
+TEST(GateRun, OneFailurePerBrokenBudgetNamingValueAndConflicts) {
+  const fs::path dir = run_dir_with(five_conflicts());
+  const JunitCase c = gate_run(
+      dir, parse_budgets({"fc.total<=1", "conflicts<=10", "teleports<=0", "conflicts>=10",
+                          "ads_initiated.fc.L1<0.5"}));
+  EXPECT_EQ(c.name, "mixed-b-s7");
+  EXPECT_EQ(c.classname, "mixed");
+  EXPECT_FALSE(c.error);
+  ASSERT_EQ(c.failures.size(), 4u);
+  // Σ fc = 0.6 + 0.25 + 0 + 0.6 + 0.9.
+  EXPECT_EQ(c.failures[0].message,
+            "fc.total<=1 broken: fc.total = 2.35; conflicts: c5 left_turn_across_path_opposite "
+            "(initiator) 0.9, c1 rear_end_lead_stopped (responder) 0.6, c4 cut_in (responder) "
+            "0.6, c2 cut_in (initiator) 0.25");
+  EXPECT_NE(c.failures[0].text.find("budget fc.total<=1: fc.total = 2.35"), std::string::npos)
+      << c.failures[0].text;
+  EXPECT_NE(c.failures[0].text.find("4 conflicts (scene id, type, ADS role, contribution), "
+                                    "largest first:\n  c5 left_turn_across_path_opposite "
+                                    "(initiator) 0.9\n  c1 "),
+            std::string::npos)
+      << c.failures[0].text;
+  EXPECT_EQ(c.failures[1].message, "teleports<=0 broken: teleports = 3");  // names no conflicts
+  EXPECT_EQ(c.failures[2].message, "conflicts>=10 broken: conflicts = 5");  // too few: none
+  EXPECT_EQ(c.failures[3].message,
+            "ads_initiated.fc.L1<0.5 broken: ads_initiated.fc.L1 = 0.7; conflicts: c5 "
+            "left_turn_across_path_opposite (initiator) 0.7");
+}
+
+TEST(GateRun, ManyConflictsAreCappedAtTen) {
+  std::vector<ConflictRecord> conflicts;
+  for (int i = 0; i < 13; ++i) {
+    conflicts.push_back(record(fmt::format("c{:02}", i), ConflictType::kCutIn,
+                               AdsRole::kResponder, {0.0, 0.0, 0.01 * (i + 1), 1 - 0.01 * (i + 1)}));
+  }
+  const JunitCase c = gate_run(run_dir_with(conflicts), parse_budgets({"fc.L2<=0"}));
+  ASSERT_EQ(c.failures.size(), 1u);
+  const std::string& m = c.failures[0].message;
+  EXPECT_EQ(m.rfind("fc.L2<=0 broken: fc.L2 = 0.91; conflicts: c12 cut_in (responder) 0.13, ", 0),
+            0u)
+      << m;
+  EXPECT_NE(m.find("c03 cut_in (responder) 0.04, and 3 more"), std::string::npos) << m;
+  EXPECT_EQ(m.find("c02 "), std::string::npos) << m;
+}
+
+TEST(GateRun, APassingRunHasNoFailures) {
+  const JunitCase c = gate_run(run_dir_with(five_conflicts()),
+                               parse_budgets({"fc.total<=2.35", "by_type.head_on.fc.L0<=0"}));
+  EXPECT_TRUE(c.failures.empty());
+}
+
+TEST(GateRun, ADirectoryWithoutSummaryIsAnInputError) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  try {
+    gate_run(dir, parse_budgets({"fc.total<=1"}));
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const risk::InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "summary.json").string());
+    EXPECT_NE(std::string(e.what()).find("cannot open the run's summary.json"), std::string::npos);
+  }
+}
+
+// ---- fraccol run --budget --junit ----------------------------------------------------------
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int fraccol(const std::string& args, const fs::path& dir) {
+  const std::string cmd = std::string(FRACCOL_BINARY) + " " + args + " >" +
+                          (dir / "stdout.txt").string() + " 2>" + (dir / "stderr.txt").string();
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(RunGate, ABrokenBudgetExitsOneAndTheReportNamesTheConflicts) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run", report = dir / "report.xml";
+  ASSERT_EQ(fraccol("run --out " + run.string() + " --budget 'fc.total<=0' --budget "
+                    "'conflicts<=1000' --junit " + report.string(),
+                    dir),
+            1)
+      << slurp(dir / "stderr.txt");
+  const std::string xml = slurp(report);
+  // The embedded default's ADS-initiated left turn collides with some probability.
+  EXPECT_NE(xml.find("<testcase name=\"default-s2\" classname=\"default\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("tests=\"1\" failures=\"1\" errors=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<failure type=\"budget\" message=\"fc.total&lt;=0 broken: fc.total = "),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("left_turn_across_path_opposite (initiator)"), std::string::npos) << xml;
+  EXPECT_NE(slurp(dir / "stdout.txt").find("budgets: 1 of 2 held"), std::string::npos);
+  EXPECT_TRUE(fs::exists(run / "summary.json"));  // the outputs are written all the same
+
+  ASSERT_EQ(fraccol("run --out " + run.string() + " --budget 'fc.total<=100' --junit " +
+                        report.string(),
+                    dir),
+            0)
+      << slurp(dir / "stderr.txt");
+  EXPECT_NE(slurp(report).find("tests=\"1\" failures=\"0\" errors=\"0\""), std::string::npos);
+}
+
+TEST(RunGate, ABadBudgetExitsTwoBeforeAnythingRuns) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run";
+  EXPECT_EQ(fraccol("run --out " + run.string() + " --budget 'fc.total<=1' --budget 'fc.totl<=1'",
+                    dir),
+            2);
+  EXPECT_EQ(slurp(dir / "stderr.txt"),
+            "fraccol: error: <input>: field '--budget': budget 'fc.totl<=1': 'fc.totl' is not a "
+            "number of a run's summary.json; e.g. fc.total, fc.L0, ads_initiated.fc.L1, "
+            "agent_initiated.fc_human.total, by_type.cut_in.count, by_role.responder.fc.L2, "
+            "conflicts, teleports\n");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+}  // namespace
+}  // namespace fraccol::sumo_bridge
