@@ -146,7 +146,12 @@ ParsedNumber parse_number(std::string_view cell) {
   return {value, ""};
 }
 
-std::string quote(std::string_view text) { return "'" + std::string(text) + "'"; }
+std::string quote(std::string_view text) {
+  std::string quoted;  // built by appends: `"'" + std::string(text)` trips GCC 12's -Wrestrict
+  quoted.reserve(text.size() + 2);
+  quoted.append(1, '\'').append(text).append(1, '\'');
+  return quoted;
+}
 
 std::string format_number(double value) {
   std::array<char, 32> buffer{};
