@@ -314,7 +314,8 @@ JunitCase gate_run(const std::filesystem::path& run_dir, const std::vector<Budge
     std::vector<Culprit> culprits;
     if (b.group && value > b.limit) {  // an upper bound broken: the conflicts that add up
       if (!conflicts) {
-        conflicts = Corpus(run_dir / "corpus.sqlite", Corpus::Mode::kReadOnly).conflicts(c.name);
+        conflicts = Corpus(run_dir / "corpus.sqlite", Corpus::Mode::kReadOnly)
+                        .conflicts(c.name, Corpus::Detail::kWithoutSamples);
       }
       culprits = group_culprits(*b.group, *conflicts);
     }

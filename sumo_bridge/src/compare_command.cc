@@ -160,7 +160,8 @@ std::vector<RunFc> read_run_fcs(const fs::path& corpus_file) {
   std::vector<RunFc> out;
   for (const RunInfo& info : corpus.runs()) {
     RunFc run{info.run_id, info.scenario, info.release, info.seed, {}, {}};
-    const std::vector<ConflictRecord> conflicts = corpus.conflicts(info.run_id);
+    const std::vector<ConflictRecord> conflicts =
+        corpus.conflicts(info.run_id, Corpus::Detail::kWithoutSamples);
     for (const ConflictRecord& r : conflicts) run.fc.add(r.score.pmf);
     run.conflicts = group_culprits(every_conflict, conflicts);
     out.push_back(std::move(run));

@@ -449,12 +449,13 @@ void Corpus::add_run(const RunInfo& run, const std::vector<ConflictRecord>& conf
   }
 }
 
-std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& run_id) const {
+std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& run_id,
+                                              Detail detail) const {
   Statement q(db_,
               "SELECT run_id, scene_id, conflict_type, por, t_start, t_end, min_ttc, ads_role,"
               " ads_severity, nrm_severity, logged_severity, injury_risk, initiator_lane,"
-              " responder_lane FROM conflicts WHERE ?1 IS NULL OR run_id = ?1"
-              " ORDER BY run_id, scene_id");
+              " responder_lane, initiator, responder, initiator_type, responder_type"
+              " FROM conflicts WHERE ?1 IS NULL OR run_id = ?1 ORDER BY run_id, scene_id");
   Statement trajectories(db_,
                          "SELECT role, agent_id, agent_type, length, width, mass, t, x, y,"
                          " heading, speed FROM trajectories WHERE run_id = ? AND scene_id = ?"
@@ -486,7 +487,13 @@ std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& 
     r.score.expected_injury_risk = q.real(11);
     r.initiator_context.lane = q.text(12);
     r.responder_context.lane = q.text(13);
-    read_trajectories(trajectories, run, r);
+    r.conflict.initiator.id = q.text(14);
+    r.conflict.responder.id = q.text(15);
+    r.conflict.initiator.type =
+        parse_stored(risk::parse_agent_type, q.text(16), "initiator_type", context);
+    r.conflict.responder.type =
+        parse_stored(risk::parse_agent_type, q.text(17), "responder_type", context);
+    if (detail == Detail::kFull) read_trajectories(trajectories, run, r);
     read_outcomes(outcomes, run, r);
     out.push_back(std::move(r));
   }

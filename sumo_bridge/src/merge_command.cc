@@ -140,7 +140,7 @@ SweepTotals write_sweep_outputs(const SweepParts& parts, const fs::path& dir) {
   const Corpus corpus(corpus_file, Corpus::Mode::kReadOnly);
   for (const RunInfo& run : corpus.runs()) {
     RunSummary one;
-    for (const ConflictRecord& r : corpus.conflicts(run.run_id)) {
+    for (const ConflictRecord& r : corpus.conflicts(run.run_id, Corpus::Detail::kWithoutSamples)) {
       one.add(r);
       all.add(r);
     }

@@ -237,6 +237,35 @@ TEST(Corpus, SelectsTheConflictsOfOneRun) {
   EXPECT_EQ(all[2].score.pmf[Level::kNone], 1.0);
 }
 
+TEST(Corpus, ReadWithoutSamplesIsTheFullReadLessTheTrajectorySamples) {
+  const fs::path file = corpus_file();
+  Corpus corpus(file);
+  corpus.add_run(run_info("r"), {record("c1", AdsRole::kResponder, {0.1, 0.2, 0.3, 0.4}),
+                                 record("c2", AdsRole::kInitiator, {0, 0, 0, 1})});
+  const std::vector<ConflictRecord> full = corpus.conflicts("r");
+  const std::vector<ConflictRecord> lean = corpus.conflicts("r", Corpus::Detail::kWithoutSamples);
+  ASSERT_EQ(full.size(), 2u);
+  ASSERT_EQ(lean.size(), 2u);
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    const ConflictRecord &f = full[k], &l = lean[k];
+    EXPECT_EQ(l.scene_id, f.scene_id);
+    EXPECT_EQ(l.conflict.type, f.conflict.type);
+    EXPECT_EQ(l.conflict.por, f.conflict.por);
+    EXPECT_EQ(l.score.pmf.p, f.score.pmf.p);
+    EXPECT_EQ(l.ads_role, f.ads_role);
+    EXPECT_EQ(l.ads_severity, f.ads_severity);
+    EXPECT_EQ(l.responder_context.lane, f.responder_context.lane);
+    EXPECT_EQ(l.conflict.initiator.id, f.conflict.initiator.id);
+    EXPECT_EQ(l.conflict.responder.id, f.conflict.responder.id);
+    EXPECT_EQ(l.conflict.initiator.type, f.conflict.initiator.type);
+    EXPECT_EQ(l.conflict.responder.type, f.conflict.responder.type);
+    EXPECT_FALSE(f.conflict.initiator.samples.empty());
+    EXPECT_TRUE(l.conflict.initiator.samples.empty());
+    EXPECT_TRUE(l.conflict.responder.samples.empty());
+  }
+  EXPECT_NE(full[0].conflict.initiator.type, full[0].conflict.responder.type);  // a truck, a car
+}
+
 TEST(Corpus, WritesFourOutcomesPerConflictAndOneRowPerSample) {
   const fs::path file = corpus_file();
   Corpus(file).add_run(run_info("r"), {record("c1", AdsRole::kResponder, {0.1, 0.2, 0.3, 0.4}),

@@ -39,11 +39,17 @@ class Corpus {
   void add_conflict(const ConflictRecord& record);
   void end_run(const RunInfo& run);
 
+  /// How much of a conflict to read back: everything, or all but the trajectory samples
+  /// (the two agents' ids and types are set, their trajectories hold no samples) — for
+  /// summaries, budgets and comparisons, which never look at motion.
+  enum class Detail { kFull, kWithoutSamples };
+
   /// Conflicts of the corpus (or of one run), ordered by run and scene id: the two
   /// trajectories, roles, PoR, type, PMF, NRM and logged levels, injury risk, t_start,
   /// t_end, min_ttc, ads_role, ads_severity and the lanes. Rollouts, Δv and the other
   /// AgentContext fields are not stored.
-  std::vector<ConflictRecord> conflicts(const std::optional<std::string>& run_id = {}) const;
+  std::vector<ConflictRecord> conflicts(const std::optional<std::string>& run_id = {},
+                                        Detail detail = Detail::kFull) const;
   /// Every run, ordered by run id.
   std::vector<RunInfo> runs() const;
 
