@@ -19,6 +19,7 @@
 #include "fraccol/risk/error.h"
 #include "fraccol/sumo_bridge/benchmark_command.h"
 #include "fraccol/sumo_bridge/compare_command.h"
+#include "fraccol/sumo_bridge/exit_codes.h"
 #include "fraccol/sumo_bridge/export_command.h"
 #include "fraccol/sumo_bridge/impact_command.h"
 #include "fraccol/sumo_bridge/merge_command.h"
@@ -31,9 +32,6 @@
 namespace {
 
 namespace sb = fraccol::sumo_bridge;
-
-constexpr int kExitBadInput = 2;
-constexpr int kExitRuntime = 3;
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop.store(true); }
@@ -209,7 +207,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    return code == 0 ? 0 : sb::exit_code::kBadInput;
   }
   spdlog::set_default_logger(spdlog::stderr_color_mt("fraccol"));
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
@@ -256,10 +254,10 @@ int main(int argc, char** argv) {
     }
   } catch (const fraccol::risk::InputError& e) {
     std::cerr << "fraccol: error: " << e.what() << '\n';
-    return kExitBadInput;
+    return sb::exit_code::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "fraccol: runtime failure: " << e.what() << '\n';
-    return kExitRuntime;
+    return sb::exit_code::kRuntime;
   }
   return 0;
 }

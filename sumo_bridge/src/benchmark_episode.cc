@@ -147,7 +147,7 @@ Episode EpisodeRunner::run(const SceneSpec& s, const ResponderDrive& drive, std:
 
   session_->step();  // SUMO inserts both agents; one more step places them at scene time 0
   if (s.initiator_vehicle) {
-    libsumo::Vehicle::setSpeedMode(kInitiator, 0);
+    libsumo::Vehicle::setSpeedMode(kInitiator, kSpeedModeCommanded);
     libsumo::Vehicle::setLaneChangeMode(kInitiator, kLaneChangeModeRouteOnly);
     libsumo::Vehicle::setSpeed(kInitiator, s.initiator_vehicle->speed);
   } else {
@@ -155,7 +155,7 @@ Episode EpisodeRunner::run(const SceneSpec& s, const ResponderDrive& drive, std:
   }
   libsumo::Vehicle::setLaneChangeMode(kResponder, kLaneChangeModeRouteOnly);
   if (human) {
-    libsumo::Vehicle::setSpeedMode(kResponder, 0);
+    libsumo::Vehicle::setSpeedMode(kResponder, kSpeedModeCommanded);
     libsumo::Vehicle::setSpeed(kResponder, s.responder.speed);
   }
   session_->step();

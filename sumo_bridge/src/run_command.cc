@@ -15,6 +15,7 @@
 #include "fraccol/sumo_bridge/atomic_file.h"
 #include "fraccol/sumo_bridge/budget.h"
 #include "fraccol/sumo_bridge/corpus.h"
+#include "fraccol/sumo_bridge/exit_codes.h"
 #include "fraccol/sumo_bridge/run_outputs.h"
 #include "fraccol/sumo_bridge/runner.h"
 #include "fraccol/sumo_bridge/scenario.h"
@@ -24,8 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitInterrupted = 130;
-constexpr int kExitBudgetBroken = 1;
 
 // The corpus and conflicts.csv of a run, filled a conflict at a time while it runs, under
 // temporary names renamed once complete.
@@ -107,7 +106,7 @@ nlohmann::ordered_json timing_json(const RunTiming& t) {
 }
 
 // The CI gate (README "The CI gate"): checks the finished run directory against the
-// budgets, prints what broke, writes the JUnit report; kExitBudgetBroken when any broke.
+// budgets, prints what broke, writes the JUnit report; exit_code::kBudgetBroken when any broke.
 int gate(const RunArgs& args, const std::vector<Budget>& budgets, double seconds,
          std::ostream& out) {
   if (budgets.empty() && !args.junit) return 0;
@@ -117,7 +116,7 @@ int gate(const RunArgs& args, const std::vector<Budget>& budgets, double seconds
   out << fmt::format("budgets: {} of {} held\n", budgets.size() - report.failures.size(),
                      budgets.size());
   if (args.junit) write_junit(*args.junit, "fraccol run", {report});
-  return report.failures.empty() ? 0 : kExitBudgetBroken;
+  return report.failures.empty() ? exit_code::kOk : exit_code::kBudgetBroken;
 }
 
 }  // namespace
@@ -174,7 +173,7 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
   print_table(out, result, accumulated, summary);
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - started;
   const int gated = gate(args, budgets, seconds.count(), out);
-  return result.info.complete ? gated : kExitInterrupted;
+  return result.info.complete ? gated : exit_code::kInterrupted;
 }
 
 }  // namespace fraccol::sumo_bridge

@@ -44,7 +44,7 @@ void AdsDriver::insert() {
                         config_.depart_lane, config_.depart_pos, config_.depart_speed);
   if (policy_->takes_control()) {
     // Speed mode 0 works before insertion (sumo-notes.md): no safety net under the policy.
-    libsumo::Vehicle::setSpeedMode(config_.id, 0);
+    libsumo::Vehicle::setSpeedMode(config_.id, kSpeedModeCommanded);
     libsumo::Vehicle::setLaneChangeMode(config_.id, kLaneChangeModeRouteOnly);
   }
 }
@@ -113,7 +113,7 @@ void ScriptedActors::start_action(Actor& actor) {
   actor.triggered = true;
   if (s.person) return;  // a person's script is its walk; the trigger only marks the moment
   if (s.action.brake) {
-    libsumo::Vehicle::setSpeedMode(s.id, 0);
+    libsumo::Vehicle::setSpeedMode(s.id, kSpeedModeCommanded);
   } else if (s.action.lane_change) {
     libsumo::Vehicle::setLaneChangeMode(s.id, 0);
     libsumo::Vehicle::changeLaneRelative(s.id, *s.action.lane_change, s.action.lane_change_duration);

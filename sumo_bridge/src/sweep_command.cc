@@ -20,6 +20,7 @@
 #include "fraccol/risk/error.h"
 #include "fraccol/sumo_bridge/budget.h"
 #include "fraccol/sumo_bridge/child_process.h"
+#include "fraccol/sumo_bridge/exit_codes.h"
 #include "fraccol/sumo_bridge/junit.h"
 #include "fraccol/sumo_bridge/merge_command.h"
 #include "fraccol/sumo_bridge/run_outputs.h"
@@ -34,9 +35,6 @@ using nlohmann::ordered_json;
 using risk::InputError;
 using Clock = SweepProgress::Clock;
 
-constexpr int kExitBudget = 1;
-constexpr int kExitFailedRuns = 3;
-constexpr int kExitInterrupted = 130;
 constexpr std::size_t kMessageLines = 3;     // log lines kept in a failed run's message
 constexpr std::size_t kMessageChars = 2000;
 constexpr auto kPoll = std::chrono::milliseconds(200);
@@ -435,7 +433,7 @@ int run_sweep(const SweepArgs& args, const std::atomic<bool>& stop, std::ostream
     }
     err << fmt::format("interrupted: {} of {} runs complete; rerun with --resume to continue\n",
                        complete, runs.size());
-    return kExitInterrupted;
+    return exit_code::kInterrupted;
   }
 
   SweepParts parts;
@@ -466,11 +464,11 @@ int run_sweep(const SweepArgs& args, const std::atomic<bool>& stop, std::ostream
   if (totals.failed > 0) {
     err << fmt::format("{} of {} runs failed (see {})\n", totals.failed, runs.size(),
                        (args.out / "summary.json").string());
-    return kExitFailedRuns;
+    return exit_code::kRuntime;
   }
   if (over_budget) {
     err << "budget exceeded" << (args.junit ? " (see " + args.junit->string() + ")" : "") << '\n';
-    return kExitBudget;
+    return exit_code::kBudgetBroken;
   }
   return 0;
 }

@@ -16,6 +16,9 @@ namespace fraccol::sumo_bridge {
 /// SUMO speed mode that keeps safe speed and acceleration limits but ignores right of way
 /// and red lights (bits 0, 1, 2 and 5; SUMO's TraCI docs, "speed mode").
 inline constexpr int kSpeedModeIgnoreRules = 0b100111;
+/// SUMO speed mode with every check off: the commanded speed is applied as given, even a
+/// deceleration beyond the vType's limits (a controller or script owns the vehicle's speed).
+inline constexpr int kSpeedModeCommanded = 0;
 /// SUMO lane-change mode with strategic changes only (bits 0–1 = 01; no cooperative,
 /// speed-gain or keep-right changes; SUMO's TraCI docs, "lane change mode"). The ADS under a
 /// longitudinal policy and the scripted initiators change lanes only where their route or
