@@ -317,7 +317,7 @@ TEST(BudgetCulprits, CountsNameEveryConflictCountedZerosIncluded) {
 TEST(BudgetCulprits, TheListIsCappedWithTheNumberLeftOut) {
   std::vector<Culprit> many;
   for (int i = 0; i < 12; ++i) {
-    many.push_back({"c" + std::to_string(i), ConflictType::kCutIn, AdsRole::kResponder, 0.5});
+    many.push_back({fmt::format("c{}", i), ConflictType::kCutIn, AdsRole::kResponder, 0.5});
   }
   EXPECT_EQ(culprit_list(many, 2), "c0 cut_in (responder) 0.5, c1 cut_in (responder) 0.5, and 10 more");
   EXPECT_EQ(culprit_list(std::vector<Culprit>(many.begin(), many.begin() + 2), 2, "; "),
