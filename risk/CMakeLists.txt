@@ -9,7 +9,8 @@ add_library(fraccol_risk
   src/plausible.cc
   src/message_text.cc
   src/nearest_names.cc
-  src/yaml_document.cc
+  src/input_file.cc
+  src/yaml_reader.cc
   src/agent.cc
   src/trajectory.cc
   src/geometry.cc

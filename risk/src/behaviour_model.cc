@@ -5,16 +5,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <span>
-#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"
-#include "fraccol/risk/yaml_document.h"
+#include "fraccol/risk/input_file.h"
+#include "fraccol/risk/yaml_reader.h"
 
 namespace fraccol::risk {
 namespace {
@@ -32,113 +31,39 @@ constexpr std::size_t kMaxBins = 10'000;
 constexpr std::size_t kMaxGridPoints = 1'000'000;
 
 
-/// A YAML node with the dotted key path naming it in messages (`responders.truck.default.hrt`,
-/// `…clip[0]`) and the place to point the user at: the key of a mapping entry (its value may
-/// start on a later line, or be empty), or the element itself in a sequence.
-struct Field {
-  YAML::Node node;
-  std::string path;
-  std::string key;
-  YAML::Mark mark;
-};
+/// The model file's own rules on top of the YAML field reader (yaml_reader.h).
+std::pair<double, double> number_pair(const Reader& reader, const Field& seq) {
+  const std::vector<Field> two = reader.elements(seq, 2);
+  return {reader.number(two[0]), reader.number(two[1])};
+}
 
-/// Reads one model file; every error names `file`, the line and the key path.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const Field& at, const std::string& message) const {
-    const std::size_t line = at.mark.is_null() ? 0 : static_cast<std::size_t>(at.mark.line) + 1;
-    throw InputError(file_, line, at.path, message);
+std::size_t count(const Reader& reader, const Field& field) {
+  const double value = reader.number(field);
+  if (value < 1 || value != std::floor(value)) {
+    reader.fail(field, "must be a whole number ≥ 1, got " + number_text(value));
   }
+  return static_cast<std::size_t>(value);
+}
 
-  /// A mapping's entries in document order, each key checked against `allowed` (and given
-  /// once); `noun` names what the keys are ("key", "agent type", …) in the message.
-  std::vector<Field> entries(const Field& map, std::span<const std::string_view> allowed,
-                             std::string_view noun = "key") const {
-    if (!map.node.IsMap()) fail(map, "expected a mapping with keys among: " + join_names(allowed));
-    std::vector<Field> out;
-    for (auto it = map.node.begin(); it != map.node.end(); ++it) {
-      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
-      Field entry{it->second, map.path.empty() ? key : map.path + "." + key, key,
-                  it->first.Mark()};
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        fail(entry, "unknown " + std::string(noun) + " '" + key + "' (allowed: " +
-                        join_names(allowed) + ")" + did_you_mean(key, allowed));
-      }
-      const bool repeated = std::any_of(out.begin(), out.end(),
-                                        [&](const Field& f) { return f.key == key; });
-      if (repeated) fail(entry, "'" + key + "' is given twice");
-      out.push_back(std::move(entry));
-    }
-    return out;
+/// A `bins` count: whole, ≥ 1 and at most kMaxBins.
+std::size_t bins(const Reader& reader, const Field& field) {
+  const double value = reader.number(field);
+  if (value > static_cast<double>(kMaxBins)) {
+    reader.fail(field, "at most " + std::to_string(kMaxBins) + " bins, got " + number_text(value));
   }
+  return count(reader, field);
+}
 
-  std::vector<Field> elements(const Field& seq, std::size_t expected = 0) const {
-    if (!seq.node.IsSequence()) fail(seq, "expected a list like [a, b]");
-    if (expected > 0 && seq.node.size() != expected) {
-      fail(seq, "expected a list of " + std::to_string(expected) + " numbers, got " +
-                    std::to_string(seq.node.size()));
-    }
-    std::vector<Field> out;
-    for (std::size_t i = 0; i < seq.node.size(); ++i) {
-      const YAML::Node element = seq.node[i];
-      out.push_back({element, seq.path + "[" + std::to_string(i) + "]", seq.key,
-                     element.Mark().is_null() ? seq.mark : element.Mark()});
-    }
-    return out;
-  }
-
-  double number(const Field& field) const {
-    double value = 0;
-    if (const auto problem = read_yaml_number(field.node, value)) fail(field, *problem);
-    return value;
-  }
-
-  std::pair<double, double> number_pair(const Field& seq) const {
-    const std::vector<Field> two = elements(seq, 2);
-    return {number(two[0]), number(two[1])};
-  }
-
-  std::size_t count(const Field& field) const {
-    const double value = number(field);
-    if (value < 1 || value != std::floor(value)) {
-      fail(field, "must be a whole number ≥ 1, got " + number_text(value));
-    }
-    return static_cast<std::size_t>(value);
-  }
-
-  /// A `bins` count: whole, ≥ 1 and at most kMaxBins.
-  std::size_t bins(const Field& field) const {
-    const double value = number(field);
-    if (value > static_cast<double>(kMaxBins)) {
-      fail(field, "at most " + std::to_string(kMaxBins) + " bins, got " + number_text(value));
-    }
-    return count(field);
-  }
-
-  double in_unit_interval(const Field& field) const {
-    const double value = number(field);
-    if (value < 0 || value > 1) fail(field, "must be in [0, 1], got " + number_text(value));
-    return value;
-  }
-
- private:
-  std::string file_;
-};
-
-const Field* find(const std::vector<Field>& fields, std::string_view key) {
-  auto it = std::find_if(fields.begin(), fields.end(),
-                         [&](const Field& f) { return f.key == key; });
-  return it == fields.end() ? nullptr : &*it;
+double in_unit_interval(const Reader& reader, const Field& field) {
+  const double value = reader.number(field);
+  if (value < 0 || value > 1) reader.fail(field, "must be in [0, 1], got " + number_text(value));
+  return value;
 }
 
 // ---- parameters ---------------------------------------------------------------------------
 
 /// Physical sign of a parameter. Reaction times count from the PoR and cannot be negative
 /// (Markkula's α can); jerk and deceleration are magnitudes.
-enum class Sign { kAny, kNonNegative, kPositive };
-
 struct ParameterRule {
   std::string_view key;
   Sign sign;
@@ -189,7 +114,7 @@ Pmf explicit_pmf(const Reader& reader, const Field& param, const Field& values_f
   }
 }
 
-Pmf parametric_pmf(const Reader& reader, const std::vector<Field>& keys, const Field& param,
+Pmf parametric_pmf(const Reader& reader, const Entries& keys, const Field& param,
                    const ParameterRule& rule, std::size_t default_bins) {
   const Field* normal = find(keys, "normal");
   const Field* lognormal = find(keys, "lognormal");
@@ -205,14 +130,14 @@ Pmf parametric_pmf(const Reader& reader, const std::vector<Field>& keys, const F
   if (spec.sigma <= 0) reader.fail(mu_sigma[1], "sigma must be > 0, got " + number_text(spec.sigma));
   const Field* clip = find(keys, "clip");
   if (clip) {
-    spec.clip = reader.number_pair(*clip);
+    spec.clip = number_pair(reader, *clip);
     if (spec.clip->first >= spec.clip->second) {
       reader.fail(*clip, "clip needs lo < hi, got [" + number_text(spec.clip->first) + ", " +
                              number_text(spec.clip->second) + "]");
     }
   }
-  const Field* bins = find(keys, "bins");
-  spec.bins = bins ? reader.bins(*bins) : default_bins;
+  const Field* bins_field = find(keys, "bins");
+  spec.bins = bins_field ? bins(reader, *bins_field) : default_bins;
   // Explicit values are checked one by one; here the discretised range must respect the sign.
   const double lo = discretisation_range(spec).first;
   if (rule.sign != Sign::kAny && lo < 0) {
@@ -232,7 +157,7 @@ Pmf parametric_pmf(const Reader& reader, const std::vector<Field>& keys, const F
 /// `{values: [...], probs: [...]}` or `{normal|lognormal: [mu, sigma], clip: [lo, hi], bins: N}`.
 Pmf parameter(const Reader& reader, const Field& param, const ParameterRule& rule,
               std::size_t default_bins) {
-  const std::vector<Field> keys = reader.entries(param, kParameterKeys);
+  const Entries keys = reader.entries(param, kParameterKeys);
   const Field* values = find(keys, "values");
   const Field* probs = find(keys, "probs");
   if (!values && !probs) return parametric_pmf(reader, keys, param, rule, default_bins);
@@ -265,14 +190,14 @@ GroupSpec group_spec(const Reader& reader, const Field& group, std::size_t defau
   static constexpr std::array<std::string_view, 5> kKeys = {"timing", "hrt", "jerk", "decel",
                                                             "alpha"};
   GroupSpec spec{group, {}, std::nullopt};
-  for (const Field& entry : reader.entries(group, kKeys)) {
-    if (entry.key == "timing") {
+  for (const auto& [key, entry] : reader.entries(group, kKeys)) {
+    if (key == "timing") {
       spec.timing = std::pair{timing(reader, entry), entry};
       continue;
     }
     const auto rule = std::find_if(kGroupParameters.begin(), kGroupParameters.end(),
-                                   [&](const ParameterRule& r) { return r.key == entry.key; });
-    spec.parameters.emplace(entry.key, parameter(reader, entry, *rule, default_bins));
+                                   [&key = key](const ParameterRule& r) { return r.key == key; });
+    spec.parameters.emplace(key, parameter(reader, entry, *rule, default_bins));
   }
   return spec;
 }
@@ -376,12 +301,12 @@ void add_responders(const Reader& reader, const Field& type_field, AgentType typ
   }();
   std::optional<GroupSpec> fallback;
   std::map<ConflictGroup, GroupSpec> given;
-  for (const Field& entry : reader.entries(type_field, kGroupKeys, "conflict group")) {
+  for (const auto& [key, entry] : reader.entries(type_field, kGroupKeys, "conflict group")) {
     GroupSpec spec = group_spec(reader, entry, default_bins);
-    if (entry.key == kDefaultGroup) {
+    if (key == kDefaultGroup) {
       fallback = std::move(spec);
     } else {
-      given.emplace(*parse_conflict_group(entry.key), std::move(spec));
+      given.emplace(*parse_conflict_group(key), std::move(spec));
     }
   }
   for (ConflictGroup group : kAllGroups) {
@@ -407,11 +332,11 @@ SeverityThresholds thresholds(const Reader& reader, const Field& field) {
   static constexpr std::array<std::string_view, 4> kKeys = {
       kThresholds[0].first, kThresholds[1].first, kThresholds[2].first, kThresholds[3].first};
   SeverityThresholds t;
-  for (const Field& entry : reader.entries(field, kKeys)) {
+  for (const auto& [key, entry] : reader.entries(field, kKeys)) {
     const double value = reader.number(entry);
     if (value <= 0) reader.fail(entry, "must be > 0 mph, got " + number_text(value));
-    for (const auto& [key, member] : kThresholds) {
-      if (key == entry.key) t.*member = value;
+    for (const auto& [name, member] : kThresholds) {
+      if (name == key) t.*member = value;
     }
   }
   if (!(t.vehicle_l1_mph < t.vehicle_l0_mph) || !(t.vru_l1_mph <= t.vru_l0_mph)) {
@@ -424,11 +349,11 @@ SeverityThresholds thresholds(const Reader& reader, const Field& field) {
 SeverityConfig severity(const Reader& reader, const Field& field) {
   static constexpr std::array<std::string_view, 3> kKeys = {"restitution", "mu", "thresholds"};
   SeverityConfig config;
-  for (const Field& entry : reader.entries(field, kKeys)) {
-    if (entry.key == "restitution") config.restitution = reader.in_unit_interval(entry);
-    if (entry.key == "thresholds") config.thresholds = thresholds(reader, entry);
-    if (entry.key == "mu" && entry.node.IsNull()) config.mu.reset();
-    if (entry.key == "mu" && !entry.node.IsNull()) {
+  for (const auto& [key, entry] : reader.entries(field, kKeys)) {
+    if (key == "restitution") config.restitution = in_unit_interval(reader, entry);
+    if (key == "thresholds") config.thresholds = thresholds(reader, entry);
+    if (key == "mu" && entry.node.IsNull()) config.mu.reset();
+    if (key == "mu" && !entry.node.IsNull()) {
       config.mu = reader.number(entry);
       if (*config.mu < 0) reader.fail(entry, "mu must be ≥ 0 or null, got " + number_text(*config.mu));
     }
@@ -438,9 +363,9 @@ SeverityConfig severity(const Reader& reader, const Field& field) {
 
 Inattention inattention(const Reader& reader, const Field& field, std::size_t default_bins) {
   static constexpr std::array<std::string_view, 2> kKeys = {"weight", "extra_delay"};
-  const std::vector<Field> entries = reader.entries(field, kKeys);
+  const Entries entries = reader.entries(field, kKeys);
   Inattention out;
-  if (const Field* weight = find(entries, "weight")) out.weight = reader.in_unit_interval(*weight);
+  if (const Field* weight = find(entries, "weight")) out.weight = in_unit_interval(reader, *weight);
   if (const Field* delay = find(entries, "extra_delay")) {
     out.extra_delay = parameter(reader, *delay, kExtraDelay, default_bins);
   } else if (out.weight > 0) {
@@ -471,10 +396,10 @@ BehaviourModel parse_behaviour_model(const std::string& yaml, const std::string&
   const Reader reader(name);
   static constexpr std::array<std::string_view, 4> kKeys = {"bins", "severity", "inattentive",
                                                             "responders"};
-  const std::vector<Field> top = reader.entries({root, "", "", root.Mark()}, kKeys);
+  const Entries top = reader.entries({root, "", line_of(root)}, kKeys);
 
-  const Field* bins = find(top, "bins");
-  const std::size_t default_bins = bins ? reader.bins(*bins) : kDefaultBins;
+  const Field* bins_field = find(top, "bins");
+  const std::size_t default_bins = bins_field ? bins(reader, *bins_field) : kDefaultBins;
   BehaviourModel model;
   if (const Field* f = find(top, "severity")) model.severity = severity(reader, *f);
   const Field* inattentive_field = find(top, "inattentive");
@@ -488,20 +413,16 @@ BehaviourModel parse_behaviour_model(const std::string& yaml, const std::string&
     for (AgentType t : kAllAgentTypes) keys.push_back(to_string(t));
     return keys;
   }();
-  const std::vector<Field> types = reader.entries(*responders, kTypeKeys, "agent type");
+  const Entries types = reader.entries(*responders, kTypeKeys, "agent type");
   if (types.empty()) reader.fail(*responders, "the model defines no responders");
-  for (const Field& type : types) {
-    add_responders(reader, type, *parse_agent_type(type.key), default_bins, mix, model);
+  for (const auto& [key, type] : types) {
+    add_responders(reader, type, *parse_agent_type(key), default_bins, mix, model);
   }
   return model;
 }
 
 BehaviourModel load_behaviour_model(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the behaviour model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_behaviour_model(text.str(), file.string());
+  return parse_behaviour_model(read_text(file, "behaviour model file"), file.string());
 }
 
 }  // namespace fraccol::risk

@@ -11,7 +11,7 @@ fraccol_add_room(scenario
     src/sumo_config.cc
     src/sumo_outputs.cc
     src/xml_scan.cc
-    src/yaml_reader.cc
+    src/scenario_fields.cc
     ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
   PUBLIC fraccol::risk fraccol::ads
   PRIVATE fraccol::common yaml-cpp)

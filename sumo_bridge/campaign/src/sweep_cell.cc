@@ -9,7 +9,7 @@
 
 #include "fraccol/campaign/sweep_axes.h"
 #include "fraccol/campaign/sweep_inputs.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
 namespace {

@@ -11,10 +11,11 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "fraccol/risk/input_file.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/common/child_process.h"
 #include "fraccol/scenario/xml_scan.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -187,7 +188,7 @@ NetworkShape network_shape(const fs::path& net) {
   const auto lane_index = [](const std::string* text) {
     return text ? std::atoi(text->c_str()) : -1;
   };
-  for (const XmlElement& element : xml_elements(read_text(net, "network file"), kNames, net.string())) {
+  for (const XmlElement& element : xml_elements(risk::read_text(net, "network file"), kNames, net.string())) {
     if (element.name == "edge") {
       const std::string* id = element.attribute("id");
       const std::string* function = element.attribute("function");

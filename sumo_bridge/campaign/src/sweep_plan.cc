@@ -10,7 +10,7 @@
 #include "fraccol/scenario/scenario.h"
 #include "fraccol/campaign/sweep_axes.h"
 #include "fraccol/campaign/sweep_inputs.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
 namespace {

@@ -10,14 +10,21 @@
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"
-#include "fraccol/risk/yaml_document.h"
+#include "fraccol/risk/yaml_reader.h"
 #include "fraccol/scenario/scenario.h"
 #include "fraccol/campaign/sweep_plan.h"
 #include "fraccol/campaign/sweep_axes.h"
 #include "fraccol/scenario/external_ads_reader.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/risk/input_file.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
+
+using risk::Entries;
+using risk::Field;
+using risk::Reader;
+using risk::Sign;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -382,7 +389,7 @@ SweepPlan load_sweep(const fs::path& file, const fs::path& source_dir) {
   static constexpr std::array<std::string_view, 3> kFilterKeys = {"types", "ads_role", "min_fc"};
   const std::string name = file.string();
   const Reader reader(name);
-  const Field root{risk::load_yaml_document(read_text(file, "sweep file"), name, "sweep"), "", 0};
+  const Field root{risk::load_yaml_document(risk::read_text(file, "sweep file"), name, "sweep"), "", 0};
   const Entries top = reader.entries(root, kKeys);
 
   SweepPlan plan;

@@ -6,6 +6,11 @@
 
 namespace fraccol::sumo_bridge {
 
+using risk::Entries;
+using risk::Field;
+using risk::Reader;
+using risk::Sign;
+
 std::optional<ExternalAdsConfig> read_external_ads(const Reader& reader, const Entries& entries,
                                                    const std::string& policy,
                                                    const std::filesystem::path& base_dir) {

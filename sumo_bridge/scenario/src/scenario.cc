@@ -14,13 +14,20 @@
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"
-#include "fraccol/risk/yaml_document.h"
+#include "fraccol/risk/yaml_reader.h"
 #include "fraccol/scenario/external_ads_reader.h"
 #include "fraccol/scenario/sumo_config.h"
 #include "fraccol/scenario/xml_scan.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/risk/input_file.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
+
+using risk::Entries;
+using risk::Field;
+using risk::Reader;
+using risk::Sign;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,7 +53,7 @@ std::unordered_set<std::string> known_vtypes(const std::vector<fs::path>& files)
                                          "DEFAULT_TAXITYPE", "DEFAULT_RAILTYPE",
                                          "DEFAULT_CONTAINERTYPE"};
   for (const fs::path& file : files) {
-    for (const XmlElement& e : xml_elements(read_text(file, "SUMO file"), kTypes, file.string())) {
+    for (const XmlElement& e : xml_elements(risk::read_text(file, "SUMO file"), kTypes, file.string())) {
       if (const std::string* id = e.attribute("id")) ids.insert(*id);
     }
   }
@@ -208,7 +215,7 @@ ScriptedInitiator read_initiator(const Reader& reader, const Field& field, const
   if (s.person) s.vtype = "DEFAULT_PEDTYPE";
   read_departure(reader, entries, net, end, s);
   if (const Field* f = find(entries, "depart_pos");
-      f && s.person && s.depart_pos != "base" && !is_number(f->node)) {
+      f && s.person && s.depart_pos != "base" && !risk::is_number(f->node)) {
     reader.fail(*f, "a person departs at a distance along its first edge [m] or at 'base', got '" +
                         s.depart_pos + "'");
   }
@@ -310,7 +317,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& name,
 }
 
 Scenario load_scenario(const fs::path& file) {
-  Scenario s = parse_scenario(read_text(file, "scenario file"), file.string(), file.parent_path());
+  Scenario s = parse_scenario(risk::read_text(file, "scenario file"), file.string(), file.parent_path());
   s.file = file;
   return s;
 }
@@ -332,7 +339,7 @@ std::string nearest_edges(std::string_view id, const std::vector<std::string>& e
 std::vector<std::string> network_edges(const fs::path& net) {
   static constexpr std::array<std::string_view, 1> kEdge = {"edge"};
   const std::string file = net.string();
-  const std::string text = read_text(net, "network file");
+  const std::string text = risk::read_text(net, "network file");
   if (text.starts_with("\x1f\x8b")) {
     throw InputError(file, 0, "", "the network is gzip-compressed; give the uncompressed .net.xml");
   }

@@ -11,7 +11,7 @@
 
 #include "fraccol/scenario/scenario.h"
 #include "fraccol/scenario/sumo_config.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
 namespace {

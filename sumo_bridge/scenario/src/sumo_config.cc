@@ -4,9 +4,14 @@
 #include <sstream>
 #include <string_view>
 
+#include "fraccol/risk/input_file.h"
 #include "fraccol/scenario/xml_scan.h"
 
 namespace fraccol::sumo_bridge {
+
+using risk::Field;
+using risk::Reader;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -34,13 +39,13 @@ SumoConfig read_sumo_config(const fs::path& file) {
       "net-file", "route-files", "additional-files", "step-length", "end", "seed"};
   SumoConfig config{Reader(file.string()), {}, {}, {}, {}};
   for (const XmlElement& element :
-       xml_elements(read_text(file, "SUMO configuration"), kOptions, file.string())) {
+       xml_elements(risk::read_text(file, "SUMO configuration"), kOptions, file.string())) {
     const std::string* value = element.attribute("value");
     if (!value) value = element.attribute("v");
     const Field field{YAML::Node(value ? *value : std::string()), element.name, element.line};
     if (!value) config.reader.fail(field, "expected <" + element.name + " value=\"...\"/>");
     if (config.options.contains(element.name)) config.reader.fail(field, "given twice");
-    config.options.emplace(element.name, field);
+    config.options.add(element.name, field);
   }
   const fs::path base = file.parent_path();
   const std::vector<fs::path> nets = config_files(config, "net-file", base);

@@ -7,7 +7,7 @@
 
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/scenario/xml_scan.h"
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/risk/input_file.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -101,7 +101,7 @@ std::string xml_escaped(const std::string& text) {
 /// else a rewritten copy in `sumo_dir/additional/` (prefixed with `index` so that two files
 /// of one name cannot collide).
 fs::path redirect_additional(const fs::path& file, std::size_t index, const fs::path& sumo_dir) {
-  const std::string text = read_text(file, "additional file");
+  const std::string text = risk::read_text(file, "additional file");
   const fs::path base = file.parent_path();
   struct Edit {
     std::size_t offset, length;
@@ -154,7 +154,7 @@ RedirectedInputs redirect_outputs(const std::optional<fs::path>& sumocfg,
   if (!sumocfg) return inputs;
   const std::string file = sumocfg->string();
   for (const XmlElement& element :
-       xml_elements(read_text(*sumocfg, "SUMO configuration"), kOutputOptions, file)) {
+       xml_elements(risk::read_text(*sumocfg, "SUMO configuration"), kOutputOptions, file)) {
     const std::string* value = element.attribute("value");
     if (!value) value = element.attribute("v");
     if (!value || value->empty() || contains(kOwnOptions, element.name)) continue;

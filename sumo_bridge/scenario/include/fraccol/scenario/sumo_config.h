@@ -5,16 +5,16 @@
 #include <filesystem>
 #include <vector>
 
-#include "fraccol/scenario/yaml_reader.h"
+#include "fraccol/risk/yaml_reader.h"
 
 namespace fraccol::sumo_bridge {
 
 struct SumoConfig {
-  Reader reader;  ///< names the configuration in messages
+  risk::Reader reader;  ///< names the configuration in messages
   std::filesystem::path net;
   std::vector<std::filesystem::path> routes;
   std::vector<std::filesystem::path> additional;
-  Entries options;  ///< the options read (net-file, …, step-length, end, seed) as YAML scalars
+  risk::Entries options;  ///< the options read (net-file, …, step-length, end, seed) as YAML scalars
 };
 
 /// Reads `<net-file value="…"/>` and the like (SUMO also accepts `v="…"`); the files are
