@@ -11,7 +11,6 @@
 
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
-#include "fraccol/risk/nearest_names.h"
 #include "fraccol/risk/input_file.h"
 #include "fraccol/risk/yaml_reader.h"
 
@@ -178,12 +177,9 @@ struct GroupSpec {
 };
 
 Timing timing(const Reader& reader, const Field& field) {
-  const std::string name = field.node.IsScalar() ? field.node.Scalar() : std::string();
-  if (name == "fixed") return Timing::kFixed;
-  if (name == "markkula2016") return Timing::kMarkkula2016;
   static constexpr std::array<std::string_view, 2> kTimings = {"fixed", "markkula2016"};
-  reader.fail(field, "unknown timing '" + name + "' (allowed: fixed, markkula2016)" +
-                         did_you_mean(name, kTimings));
+  return reader.choice(field, kTimings, "timing") == "fixed" ? Timing::kFixed
+                                                             : Timing::kMarkkula2016;
 }
 
 GroupSpec group_spec(const Reader& reader, const Field& group, std::size_t default_bins) {

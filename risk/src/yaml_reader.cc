@@ -17,6 +17,13 @@ std::size_t line_of(const YAML::Mark& mark) {
   return mark.is_null() ? 0 : static_cast<std::size_t>(mark.line) + 1;
 }
 
+/// "unknown <noun> 'x' (allowed: a, b); did you mean 'y'?"
+std::string unknown(std::string_view noun, const std::string& name,
+                    std::span<const std::string_view> allowed) {
+  return "unknown " + std::string(noun) + " '" + name + "' (allowed: " + join_names(allowed) +
+         ")" + did_you_mean(name, allowed);
+}
+
 std::string child_path(const Field& parent, std::string_view key) {
   return parent.path.empty() ? std::string(key) : parent.path + "." + std::string(key);
 }
@@ -68,8 +75,7 @@ Entries Reader::entries(const Field& map, std::span<const std::string_view> allo
     const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
     Field entry{it->second, child_path(map, key), line_of(it->first.Mark())};
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      fail(entry, "unknown " + std::string(noun) + " '" + key + "' (allowed: " +
-                      join_names(allowed) + ")" + did_you_mean(key, allowed));
+      fail(entry, unknown(noun, key, allowed));
     }
     if (out.contains(key)) fail(entry, "'" + key + "' is given twice");
     out.add(key, std::move(entry));
@@ -95,6 +101,15 @@ std::vector<Field> Reader::elements(const Field& seq, std::size_t expected) cons
 std::string Reader::text(const Field& field) const {
   if (!field.node.IsScalar() || field.node.Scalar().empty()) fail(field, "expected a string");
   return field.node.Scalar();
+}
+
+std::string Reader::choice(const Field& field, std::span<const std::string_view> allowed,
+                           std::string_view noun) const {
+  std::string name = text(field);
+  if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+    fail(field, unknown(noun, name, allowed));
+  }
+  return name;
 }
 
 std::vector<std::string> Reader::texts(const Field& seq) const {

@@ -141,16 +141,9 @@ ActorTemplate read_actor(const Reader& reader, const Field& element) {
   const Entries any = reader.entries(element, {});
   const Field* kind = find(any, "kind");
   if (!kind) reader.missing(element, "kind", "one of: " + risk::join_names(kKinds));
-  const std::string name = reader.text(*kind);
   ActorTemplate a;
-  if (name == "lead_brake") {
-    a.kind = ActorTemplate::Kind::kLeadBrake;
-  } else if (name == "cut_in") {
-    a.kind = ActorTemplate::Kind::kCutIn;
-  } else {
-    reader.fail(*kind, "unknown kind '" + name + "' (allowed: " + risk::join_names(kKinds) + ")" +
-                           risk::did_you_mean(name, kKinds));
-  }
+  a.kind = reader.choice(*kind, kKinds, "kind") == "lead_brake" ? ActorTemplate::Kind::kLeadBrake
+                                                                 : ActorTemplate::Kind::kCutIn;
   const bool lead = a.kind == ActorTemplate::Kind::kLeadBrake;
   const Entries entries = lead ? reader.entries(element, kLeadKeys)
                                : reader.entries(element, kCutInKeys);
@@ -333,11 +326,7 @@ NetworkDef read_network(const Reader& reader, const Field& element, const SweepA
     const Entries g = reader.entries(*f, kGenerateKeys);
     const Field* kind = find(g, "kind");
     if (!kind) reader.missing(*f, "kind", "one of: " + risk::join_names(kKinds));
-    n.kind = reader.text(*kind);
-    if (std::find(kKinds.begin(), kKinds.end(), n.kind) == kKinds.end()) {
-      reader.fail(*kind, "unknown kind '" + n.kind + "' (allowed: " + risk::join_names(kKinds) +
-                             ")" + risk::did_you_mean(n.kind, kKinds));
-    }
+    n.kind = reader.choice(*kind, kKinds, "kind");
     if (const Field* seed = find(g, "seed")) n.generate_seed = reader.whole(*seed);
     if (const Field* options = find(g, "options")) n.options = read_options(reader, *options, n.kind);
   }

@@ -73,12 +73,10 @@ std::string departure_value(const Reader& reader, const Field& field,
   const bool number = !text.empty() && error == std::errc{} && end == text.data() + text.size() &&
                       std::isfinite(value) && (value == 0 || std::isnormal(value));
   if (!number || (whole && value != std::floor(value)) || (!signed_ok && value < 0)) {
-    std::string allowed;
-    for (std::string_view k : keywords) allowed += std::string(allowed.empty() ? "" : ", ") + std::string(k);
     reader.fail(field, "expected " +
                            std::string(whole ? "a lane index (0, 1, …)"
                                              : signed_ok ? "a distance [m]" : "a speed [m/s] ≥ 0") +
-                           " or one of " + allowed + ", got '" + text + "'" +
+                           " or one of " + risk::join_names(keywords) + ", got '" + text + "'" +
                            risk::did_you_mean(text, keywords));
   }
   return text;

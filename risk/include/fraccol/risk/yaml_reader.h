@@ -80,6 +80,9 @@ class Reader {
   std::vector<Field> elements(const Field& seq, std::size_t expected = 0) const;
 
   std::string text(const Field& field) const;               ///< a non-empty scalar
+  /// A text among `allowed`; "unknown <noun> '…' (allowed: …)" and the nearest otherwise.
+  std::string choice(const Field& field, std::span<const std::string_view> allowed,
+                     std::string_view noun) const;
   std::vector<std::string> texts(const Field& seq) const;   ///< a list of them
   double number(const Field& field, Sign sign = Sign::kAny) const;  ///< finite
   bool boolean(const Field& field) const;
