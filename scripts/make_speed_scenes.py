@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the whole-command benchmark's scene set (README "Speed", issue 14) into OUT_DIR.
+"""Writes the whole-command speed scene set (README "Speed", issue 14) into OUT_DIR.
 
 - scenes.csv: 200 two-agent scenes, 10 s sampled every 0.02 s, no meta file (types, roles
   and PoR are inferred): 100 rear-ends into a stopped car, 100 straight crossings, each
@@ -78,7 +78,7 @@ def pmf(values):
 
 
 def model(hrt, jerk, decel):
-    return ("# Benchmark model (scripts/make_speed_scenes.py): fixed timing, explicit PMFs.\n"
+    return ("# Speed-set model (scripts/make_speed_scenes.py): fixed timing, explicit PMFs.\n"
             "responders:\n  passenger:\n    default:\n"
             f"      hrt:   {pmf(hrt)}\n      jerk:  {pmf(jerk)}\n      decel: {pmf(decel)}\n")
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-command benchmark (README "Speed", issue 14): `fraccol score` on 200 generated scenes
+# Whole-command speed (README "Speed", issue 14): `fraccol score` on 200 generated scenes
 # (100 rear-ends into a stopped car, 100 straight crossings; 10 s at 0.02 s; types, roles and
 # PoR inferred) with a 1,000-point model whose colliding rollouts all differ, on one core.
 # Prints, median of REPETITIONS (default 5) runs alternating in one invocation, CPU time: process start

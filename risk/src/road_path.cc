@@ -1,17 +1,16 @@
 #include "fraccol/risk/road_path.h"
 
-#include <algorithm>
 #include <cassert>
 #include <cstddef>
+
+#include "fraccol/risk/interval_search.h"
 
 namespace fraccol::risk {
 namespace {
 
 // Index i of the segment [i, i + 1] that holds arclength s (the first or last one outside).
 std::size_t segment_of(const RoadPath& path, double s) {
-  const std::span<const double> a = path.arclength;
-  const auto it = std::upper_bound(a.begin() + 1, a.end() - 1, s);
-  return static_cast<std::size_t>(it - a.begin()) - 1;
+  return interval_index(path.arclength, s, [](double a) { return a; });
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// What `fraccol score` spends per conflict, stage by stage, on the whole-command benchmark's
+// What `fraccol score` spends per conflict, stage by stage, on the whole-command speed
 // scene set (README "Speed", scripts/make_speed_scenes.py): reading the scenes, the conflict
 // analysis, and score_conflict's rollout setup, kernels and severity (ScoreTimings), for the
 // fast and the reference kernel in the same run. The RESULTS row and process start are

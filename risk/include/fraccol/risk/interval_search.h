@@ -1,6 +1,7 @@
 #pragma once
-// Which interval of a sampled time axis holds a time: the one search shared by logged
-// trajectories (trajectory.h) and logged responder motion (responder_motion.h).
+// Which interval of a sampled axis holds a value: the one search shared by logged
+// trajectories (trajectory.h) and logged responder motion (responder_motion.h) over time, and
+// road paths (road_path.h) over arclength.
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
@@ -8,7 +9,7 @@
 namespace fraccol::risk {
 
 /// Index i of the interval [t_i, t_i+1] of `samples` holding `t`, where `time_of(sample)` is
-/// a sample's time [s] and times strictly increase; clamped to the ends: 0 at or before the
+/// a sample's time [s] (or arclength [m]) and these strictly increase; clamped to the ends: 0 at or before the
 /// first sample (and with fewer than two), n − 2 at or after the last. O(log n).
 template <typename Samples, typename TimeOf>
 std::size_t interval_index(const Samples& samples, double t, TimeOf time_of) {
