@@ -2,9 +2,7 @@
 
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
@@ -13,6 +11,7 @@
 
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/common/child_process.h"
+#include "fraccol/common/file_text.h"
 #include "fraccol/corpus/results_csv.h"
 #include "fraccol/corpus/run_outputs.h"
 #include "fraccol/assessment/verify_checks.h"
@@ -198,13 +197,6 @@ void write_text(const fs::path& file, const std::string& text) {
   out.commit();
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // DIR/table.png by scripts/plot_table.py; a missing interpreter or script skips it, a
 // failing one is a warning.
 void plot_table(const VerifyArgs& args) {
@@ -218,7 +210,7 @@ void plot_table(const VerifyArgs& args) {
         run_child({kPython, args.plot_script->string(), args.out.string()}, log);
     if (!exit.ok()) {
       spdlog::warn("verify: {} failed ({}), no table.png:\n{}", args.plot_script->string(),
-                   exit.describe(), read_text(log));
+                   exit.describe(), file_text(log));
     }
   } catch (const std::exception& e) {
     spdlog::warn("verify: cannot run {}: {}", args.plot_script->string(), e.what());

@@ -5,7 +5,6 @@
 #include <array>
 #include <atomic>
 #include <cstdlib>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +13,7 @@
 #include "fraccol/risk/input_file.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/common/child_process.h"
+#include "fraccol/common/file_text.h"
 #include "fraccol/scenario/xml_scan.h"
 #include "fraccol/scenario/scenario_fields.h"
 
@@ -21,13 +21,6 @@ namespace fraccol::sumo_bridge {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// Temporary files beside a target, unique across processes and threads, removed on scope
 /// exit whatever happens.
@@ -59,7 +52,7 @@ void run_tool(std::string_view tool, const std::vector<std::string>& argv, const
               const fs::path& target) {
   const ChildExit exit = run_child(argv, log);
   if (exit.ok()) return;
-  std::string output = slurp(log);
+  std::string output = file_text(log);
   constexpr std::size_t kTail = 2000;
   if (output.size() > kTail) output = "..." + output.substr(output.size() - kTail);
   throw std::runtime_error(std::string(tool) + " failed (" + exit.describe() + ") making " +
@@ -73,7 +66,7 @@ void publish(const fs::path& made, const fs::path& target,
     throw std::runtime_error("the SUMO tool wrote no " + made.string());
   }
   AtomicFile out(target);
-  out.stream() << scrub_sumo_header(slurp(made), renames);
+  out.stream() << scrub_sumo_header(file_text(made), renames);
   out.commit();
 }
 
@@ -166,7 +159,7 @@ void ensure_demand(const fs::path& net, const DemandRecipe& recipe, const fs::pa
 std::vector<std::string> longest_route(const fs::path& routes) {
   static constexpr std::array<std::string_view, 1> kRoute = {"route"};
   std::vector<std::string> best;
-  for (const XmlElement& element : xml_elements(slurp(routes), kRoute, routes.string())) {
+  for (const XmlElement& element : xml_elements(file_text(routes), kRoute, routes.string())) {
     const std::string* edges = element.attribute("edges");
     if (!edges) continue;
     std::istringstream list(*edges);

@@ -1,13 +1,12 @@
 #include "fraccol/report/report_command.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "fraccol/risk/error.h"
 #include "fraccol/common/child_process.h"
+#include "fraccol/common/file_text.h"
 #include "fraccol/corpus/corpus.h"
 #include "fraccol/corpus/export_command.h"
 #include "fraccol/offline/score_command.h"
@@ -29,10 +28,7 @@ std::optional<double> top_fc(const fs::path& corpus, int top) {
 }
 
 std::string tail_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
+  const std::string all = file_text(file);
   return all.size() <= kLogTail ? all : "…" + all.substr(all.size() - kLogTail);
 }
 

@@ -4,12 +4,9 @@
 #include <stdexcept>
 #include <string_view>
 
-namespace fraccol::sumo_bridge {
+#include "fraccol/scenario/scenario_fields.h"
 
-using risk::Entries;
-using risk::Field;
-using risk::Reader;
-using risk::Sign;
+namespace fraccol::sumo_bridge {
 
 std::optional<ExternalAdsConfig> read_external_ads(const Reader& reader, const Entries& entries,
                                                    const std::string& policy,

@@ -22,12 +22,6 @@
 #include "fraccol/scenario/scenario_fields.h"
 
 namespace fraccol::sumo_bridge {
-
-using risk::Entries;
-using risk::Field;
-using risk::Reader;
-using risk::Sign;
-
 namespace {
 
 namespace fs = std::filesystem;

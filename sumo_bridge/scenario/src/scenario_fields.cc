@@ -10,11 +10,6 @@
 
 namespace fraccol::sumo_bridge {
 
-using risk::Entries;
-using risk::Field;
-using risk::Reader;
-using risk::Sign;
-
 double step_length(const Reader& reader, const Field& field) {
   const double value = reader.number(field, Sign::kPositive);
   if (value > 1) reader.fail(field, "must be in (0, 1] s, got " + risk::number_text(value));
