@@ -64,6 +64,13 @@ void Reader::missing(const Field& parent, std::string_view key, const std::strin
   fail({{}, child_path(parent, key), parent.line}, "missing '" + std::string(key) + "': " + what);
 }
 
+const Field& Reader::required(const Field& parent, const Entries& entries, std::string_view key,
+                              const std::string& what) const {
+  const Field* field = entries.find(key);
+  if (!field) missing(parent, key, what);
+  return *field;
+}
+
 Entries Reader::entries(const Field& map, std::span<const std::string_view> allowed,
                         std::string_view noun) const {
   if (!map.node.IsMap()) {

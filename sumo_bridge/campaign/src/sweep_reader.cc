@@ -30,16 +30,15 @@ constexpr std::string_view kOwn = "scenario";
 /// within its list (`seen`: the names so far, with their lines).
 std::string axis_name(const Reader& reader, const Entries& entries, const Field& parent,
                       std::map<std::string, std::size_t>& seen) {
-  const Field* f = find(entries, "name");
-  if (!f) reader.missing(parent, "name", "every entry needs a name");
-  std::string name = reader.text(*f);
+  const Field& f = reader.required(parent, entries, "name", "every entry needs a name");
+  std::string name = reader.text(f);
   static const std::regex kSafe("[A-Za-z0-9_.]+");
   if (!std::regex_match(name, kSafe) || name.find_first_not_of('.') == std::string::npos) {
-    reader.fail(*f, "must be made of A-Z a-z 0-9 _ . (it names directories and is joined into "
+    reader.fail(f, "must be made of A-Z a-z 0-9 _ . (it names directories and is joined into "
                     "run ids with '-'), got '" + name + "'");
   }
-  if (const auto [it, inserted] = seen.emplace(name, f->line); !inserted) {
-    reader.fail(*f, "'" + name + "' is already the name of an earlier entry (line " +
+  if (const auto [it, inserted] = seen.emplace(name, f.line); !inserted) {
+    reader.fail(f, "'" + name + "' is already the name of an earlier entry (line " +
                         std::to_string(it->second) + ")");
   }
   return name;
@@ -50,15 +49,13 @@ std::vector<std::uint64_t> read_seeds(const Reader& reader, const Field& field) 
   if (field.node.IsMap()) {
     static constexpr std::array<std::string_view, 2> kKeys = {"from", "count"};
     const Entries entries = reader.entries(field, kKeys);
-    const Field* from = find(entries, "from");
-    const Field* count = find(entries, "count");
-    if (!from) reader.missing(field, "from", "the first seed");
-    if (!count) reader.missing(field, "count", "how many consecutive seeds");
-    const std::uint64_t first = reader.whole(*from);
-    const std::uint64_t n = reader.whole(*count);
+    const Field& from = reader.required(field, entries, "from", "the first seed");
+    const Field& count = reader.required(field, entries, "count", "how many consecutive seeds");
+    const std::uint64_t first = reader.whole(from);
+    const std::uint64_t n = reader.whole(count);
     constexpr std::uint64_t kMost = 1'000'000;
     if (n == 0 || n > kMost) {
-      reader.fail(*count, "must be in [1, " + std::to_string(kMost) + "], got " + std::to_string(n));
+      reader.fail(count, "must be in [1, " + std::to_string(kMost) + "], got " + std::to_string(n));
     }
     for (std::uint64_t i = 0; i < n; ++i) seeds.push_back(first + i);
     return seeds;
@@ -80,10 +77,9 @@ std::vector<std::uint64_t> read_seeds(const Reader& reader, const Field& field) 
 /// The entries of a required, non-empty list.
 std::vector<Field> required_list(const Reader& reader, const Field& root, const Entries& top,
                                  std::string_view key, const std::string& what) {
-  const Field* f = find(top, key);
-  if (!f) reader.missing(root, key, what);
-  std::vector<Field> elements = reader.elements(*f);
-  if (elements.empty()) reader.fail(*f, "give at least one entry: " + what);
+  const Field& f = reader.required(root, top, key, what);
+  std::vector<Field> elements = reader.elements(f);
+  if (elements.empty()) reader.fail(f, "give at least one entry: " + what);
   return elements;
 }
 
@@ -133,18 +129,15 @@ ActorTemplate read_actor(const Reader& reader, const Field& element) {
       "kind", "vtype", "gap", "ads_lane", "from_lane", "speed", "ads_within"};
   if (!element.node.IsMap()) reader.fail(element, "expected a mapping {kind: ..., ...}");
   const Entries any = reader.entries(element, {});
-  const Field* kind = find(any, "kind");
-  if (!kind) reader.missing(element, "kind", "one of: " + risk::join_names(kKinds));
+  const Field& kind = reader.required(element, any, "kind", "one of: " + risk::join_names(kKinds));
   ActorTemplate a;
-  a.kind = reader.choice(*kind, kKinds, "kind") == "lead_brake" ? ActorTemplate::Kind::kLeadBrake
+  a.kind = reader.choice(kind, kKinds, "kind") == "lead_brake" ? ActorTemplate::Kind::kLeadBrake
                                                                  : ActorTemplate::Kind::kCutIn;
   const bool lead = a.kind == ActorTemplate::Kind::kLeadBrake;
   const Entries entries = lead ? reader.entries(element, kLeadKeys)
                                : reader.entries(element, kCutInKeys);
   const auto required = [&](std::string_view key, const std::string& what) -> const Field& {
-    const Field* f = find(entries, key);
-    if (!f) reader.missing(element, key, what);
-    return *f;
+    return reader.required(element, entries, key, what);
   };
   if (const Field* f = find(entries, "vtype")) a.vtype = reader.text(*f);
   a.gap = reader.number(required("gap", "how far ahead of the ADS it departs [m]"), Sign::kPositive);
@@ -318,9 +311,8 @@ NetworkDef read_network(const Reader& reader, const Field& element, const SweepA
   if (const Field* f = find(entries, "generate")) {
     n.source = NetworkDef::Source::kGenerate;
     const Entries g = reader.entries(*f, kGenerateKeys);
-    const Field* kind = find(g, "kind");
-    if (!kind) reader.missing(*f, "kind", "one of: " + risk::join_names(kKinds));
-    n.kind = reader.choice(*kind, kKinds, "kind");
+    n.kind = reader.choice(reader.required(*f, g, "kind", "one of: " + risk::join_names(kKinds)),
+                           kKinds, "kind");
     if (const Field* seed = find(g, "seed")) n.generate_seed = reader.whole(*seed);
     if (const Field* options = find(g, "options")) n.options = read_options(reader, *options, n.kind);
   }
@@ -380,15 +372,13 @@ SweepPlan load_sweep(const fs::path& file, const fs::path& source_dir) {
   plan.file = file;
   plan.name = file.stem().string();
   if (const Field* f = find(top, "name")) plan.name = reader.text(*f);
-  const Field* end = find(top, "end");
-  if (!end) reader.missing(root, "end", "simulated seconds per run");
-  plan.end = reader.number(*end, Sign::kPositive);
+  plan.end = reader.number(reader.required(root, top, "end", "simulated seconds per run"),
+                           Sign::kPositive);
   if (const Field* f = find(top, "step_length")) axes->step_length = step_length(reader, *f);
   if (const Field* f = find(top, "ads_depart")) axes->ads_depart = time_before_end(reader, *f, plan.end);
   if (const Field* f = find(top, "sumo_args")) axes->sumo_args = reader.texts(*f);
-  const Field* seeds = find(top, "seeds");
-  if (!seeds) reader.missing(root, "seeds", "[1, 2, ...] or {from: 1, count: 8}");
-  axes->seeds = read_seeds(reader, *seeds);
+  axes->seeds =
+      read_seeds(reader, reader.required(root, top, "seeds", "[1, 2, ...] or {from: 1, count: 8}"));
 
   axes->vtypes = source_dir / "scenarios" / "vtypes.add.xml";
   std::error_code error;

@@ -202,7 +202,7 @@ ScriptedInitiator read_initiator(const Reader& reader, const Field& field, const
   const Entries entries = reader.entries(field, kKeys);
   ScriptedInitiator s;
   s.line = field.line;
-  if (!find(entries, "id")) reader.missing(field, "id", "every initiator needs an id");
+  reader.required(field, entries, "id", "every initiator needs an id");
   if (const Field* f = find(entries, "person")) s.person = reader.boolean(*f);
   if (s.person) s.vtype = "DEFAULT_PEDTYPE";
   read_departure(reader, entries, net, end, s);
@@ -211,13 +211,11 @@ ScriptedInitiator read_initiator(const Reader& reader, const Field& field, const
     reader.fail(*f, "a person departs at a distance along its first edge [m] or at 'base', got '" +
                         s.depart_pos + "'");
   }
-  const Field* route_field = find(entries, "route");
-  if (!route_field) reader.missing(field, "route", "the edges it drives or walks");
-  s.route = route(reader, *route_field, net);
+  s.route = route(reader, reader.required(field, entries, "route", "the edges it drives or walks"),
+                  net);
   if (const Field* f = find(entries, "ignore_rules")) s.ignore_rules = reader.boolean(*f);
-  const Field* trigger = find(entries, "trigger");
-  if (!trigger) reader.missing(field, "trigger", "{time: t} or {ads_within: d}");
-  s.trigger = read_trigger(reader, *trigger, end);
+  s.trigger = read_trigger(
+      reader, reader.required(field, entries, "trigger", "{time: t} or {ads_within: d}"), end);
   const Field* action = find(entries, "action");
   if (action) {
     s.action = read_action(reader, *action, s.person);
@@ -289,9 +287,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& name,
   std::vector<fs::path> vtype_files = s.routes;
   vtype_files.insert(vtype_files.end(), s.additional.begin(), s.additional.end());
   const Network net{s.net, edges, {edges.begin(), edges.end()}, known_vtypes(vtype_files)};
-  const Field* ads = find(top, "ads");
-  if (!ads) reader.missing(root, "ads", "the vehicle under test");
-  s.ads = read_ads(reader, *ads, net, s.end, base_dir);
+  s.ads = read_ads(reader, reader.required(root, top, "ads", "the vehicle under test"), net, s.end,
+                   base_dir);
 
   std::unordered_set<std::string> ids{s.ads.id};
   if (const Field* f = find(top, "initiators")) {

@@ -71,6 +71,10 @@ class Reader {
   [[noreturn]] void missing(const Field& parent, std::string_view key,
                             const std::string& what) const;
 
+  /// The entry `key` of `entries` (the mapping `parent`); missing(parent, key, what) without.
+  const Field& required(const Field& parent, const Entries& entries, std::string_view key,
+                        const std::string& what) const;
+
   /// A mapping's entries, each key checked against `allowed` (an empty span allows any key)
   /// and given once; `noun` names what the keys are ("key", "agent type", …) in the message.
   Entries entries(const Field& map, std::span<const std::string_view> allowed,
