@@ -134,7 +134,9 @@ double Reader::number(const Field& field, Sign sign) const {
     fail(field, "expected a number, got '" + field.node.Scalar() + "'");
   }
   if (!std::isfinite(value)) fail(field, "expected a finite number, got " + number_text(value));
-  if (sign == Sign::kNonNegative && value < 0) fail(field, "must be ≥ 0, got " + number_text(value));
+  if (sign == Sign::kNonNegative && value < 0) {
+    fail(field, "must be ≥ 0, got " + number_text(value));
+  }
   if (sign == Sign::kPositive && value <= 0) fail(field, "must be > 0, got " + number_text(value));
   return value;
 }
