@@ -33,6 +33,9 @@ add_library(fraccol_risk
   src/trajectory_store.cc
   src/scorer.cc
   src/aggregate.cc
+  src/minimise.cc
+  src/reaction_measurement.cc
+  src/calibration.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_model.cc
 )
 add_library(fraccol::risk ALIAS fraccol_risk)

@@ -4,5 +4,7 @@ fraccol_add_room(offline
   SOURCES
     src/impact_command.cc
     src/score_command.cc
+    src/calibrated_model.cc
+    src/calibrate_command.cc
   PUBLIC fraccol::risk
   PRIVATE fraccol::common fraccol::corpus nlohmann_json::nlohmann_json spdlog::spdlog)
