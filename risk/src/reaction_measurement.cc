@@ -102,20 +102,23 @@ ReactionMeasurement measure_reaction(const Trajectory& responder, double por,
     m.onset = Unusable::kNotReacted;
     return m;
   }
+  // The fit covers the build-up and the steady phase after it, not the approach to a stop.
+  const double fit_end = points[onset].t + kFitWindow;
+  std::erase_if(points, [&](const Point& p) { return p.t > fit_end; });
   // t_r lies in the detected interval or up to kOnsetLead before it (a slow build-up stays
   // below the threshold's mean for a while: at 1 m/s³, 1 s).
   const double hi = points[onset].t, lo = std::max(por, points[onset - 1].t - kOnsetLead);
   Fit best;
   for (int i = 0; i <= 80; ++i) {
     const double t_r = lo + (hi - lo) * i / 80.0;
-    for (int k = 1; k <= 200; ++k) {
-      const Fit f = fit_at(points, m.v_por, t_r, kMaxRamp * k / 200.0);
+    for (int k = 0; k <= 200; ++k) {
+      const Fit f = fit_at(points, m.v_por, t_r, kMinRamp + (kMaxRamp - kMinRamp) * k / 200.0);
       if (f.sse < best.sse) best = f;
     }
   }
   const Minimum refined = nelder_mead(
       [&](const std::vector<double>& x) {
-        if (x[0] < lo || x[0] > hi || x[1] <= 0 || x[1] > kMaxRamp) {
+        if (x[0] < lo || x[0] > hi || x[1] < kMinRamp || x[1] > kMaxRamp) {
           return std::numeric_limits<double>::infinity();
         }
         return fit_at(points, m.v_por, x[0], x[1]).sse;
@@ -123,17 +126,20 @@ ReactionMeasurement measure_reaction(const Trajectory& responder, double por,
       {best.t_r, best.ramp}, {(hi - lo) / 80.0, kMaxRamp / 200.0}, 1e-12);
   if (refined.value < best.sse) best = fit_at(points, m.v_por, refined.x[0], refined.x[1]);
 
-  m.hrt = best.t_r - por;
   m.fitted_decel = best.decel;
   m.fitted_jerk = best.decel / best.ramp;
   m.rms = std::sqrt(best.sse / static_cast<double>(points.size()));
+  if (m.rms > kMaxRms) {
+    // Not the profile: its onset is no more trustworthy than its jerk and deceleration.
+    m.onset = m.profile = Unusable::kPoorFit;
+    return m;
+  }
+  m.hrt = best.t_r - por;
   const auto after_ramp = std::count_if(points.begin(), points.end(), [&](const Point& p) {
     return p.t > best.t_r + best.ramp;
   });
   if (after_ramp < kMinPlateauSamples) {
     m.profile = Unusable::kRampNotCompleted;
-  } else if (m.rms > kMaxRms) {
-    m.profile = Unusable::kPoorFit;
   } else {
     m.jerk = m.fitted_jerk;
     m.decel = m.fitted_decel;

@@ -56,10 +56,10 @@ TEST_P(ExactProfile, RecoversTheReaction) {
 }
 
 // Off-grid onsets; a ramp shorter than a sample interval (23 m/s³ to 2 m/s²: 0.087 s) and
-// a long one (3 m/s³ to 9 m/s²: 3 s).
+// a long one (3.5 m/s³ to 9 m/s²: 2.57 s).
 INSTANTIATE_TEST_SUITE_P(Cases, ExactProfile,
                          ::testing::Values(Case{1.234, 12.0, 6.7}, Case{0.05, 23.0, 2.0},
-                                           Case{0.71, 3.0, 9.0}, Case{2.5, 6.0, 4.0},
+                                           Case{0.71, 3.5, 9.0}, Case{2.5, 6.0, 4.0},
                                            Case{0.0, 10.0, 8.0}));
 
 TEST(ReactionMeasurement, NoOnsetIsNotReactedCensoredAtTheWindowEnd) {
@@ -107,7 +107,8 @@ TEST(ReactionMeasurement, AProfileThatDoesNotFitIsPoorFit) {
     return t <= 3.0 ? 20.0 : 20.0 - 1.0 * (t - 3.0) - 1.5 * std::sin(3.0 * (t - 3.0));
   });
   const ReactionMeasurement m = measure_reaction(r, 2.0, std::nullopt);
-  ASSERT_TRUE(m.hrt);
+  EXPECT_FALSE(m.hrt);
+  EXPECT_EQ(m.onset, Unusable::kPoorFit);
   EXPECT_EQ(m.profile, Unusable::kPoorFit);
   EXPECT_GT(m.rms, kMaxRms);
 }

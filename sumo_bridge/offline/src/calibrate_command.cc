@@ -153,6 +153,7 @@ std::optional<ParameterFit> fit_parameter(const std::vector<Observation>& obs,
 json record_json(const Record& r) {
   const risk::ReactionMeasurement& m = r.m;
   const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  const bool fitted = m.hrt || m.onset == risk::Unusable::kPoorFit;
   json j = {{"scene_id", r.scene_id},
             {"agent_type", risk::to_string(r.type)},
             {"group", risk::to_string(r.group)},
@@ -167,11 +168,14 @@ json record_json(const Record& r) {
             {"hrt_censored_at",
              m.onset == risk::Unusable::kNotReacted ? json(m.window_end - r.por) : json(nullptr)},
             {"profile", m.hrt ? json(risk::to_string(m.profile)) : json(nullptr)},
+            {"note", m.onset == risk::Unusable::kPoorFit
+                         ? json("the closed-form profile does not describe this braking")
+                         : json(nullptr)},
             {"jerk", opt(m.jerk)},
             {"decel", opt(m.decel)},
-            {"fitted_jerk", m.hrt ? json(m.fitted_jerk) : json(nullptr)},
-            {"fitted_decel", m.hrt ? json(m.fitted_decel) : json(nullptr)},
-            {"rms", m.hrt ? json(m.rms) : json(nullptr)},
+            {"fitted_jerk", fitted ? json(m.fitted_jerk) : json(nullptr)},
+            {"fitted_decel", fitted ? json(m.fitted_decel) : json(nullptr)},
+            {"rms", fitted ? json(m.rms) : json(nullptr)},
             {"t_looming_0_2", opt(r.t02)},
             {"t_collision_no_reaction", opt(r.tc)}};
   const std::optional<Observation> a = alpha_observation(r);
@@ -393,7 +397,10 @@ std::string run_calibrate(const CalibrateArgs& args) {
   json method = {{"onset_threshold_m_s2", risk::kOnsetThreshold},
                  {"stop_speed_m_s", risk::kStopSpeed},
                  {"window_s", risk::kWindow},
+                 {"fit_window_s", risk::kFitWindow},
+                 {"min_ramp_s", risk::kMinRamp},
                  {"max_ramp_s", risk::kMaxRamp},
+                 {"onset_lead_s", risk::kOnsetLead},
                  {"min_plateau_samples", risk::kMinPlateauSamples},
                  {"max_rms_m_s", risk::kMaxRms},
                  {"min_conflicts", args.min_conflicts},

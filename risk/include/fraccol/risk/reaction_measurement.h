@@ -12,12 +12,15 @@
 //            −Δv/Δt reaches kOnsetThreshold; none → not reacted (censored at the window's
 //            end); already reached in the interval holding the PoR → braking at the PoR;
 //   fit      least squares of the profile v(t) = v_PoR − D·g(t; t_r, T), T = D/j the ramp
-//            duration, to every speed sample in the window: D in closed form for each
-//            (t_r, T), (t_r, T) on a grid (t_r from kOnsetLead before the detected interval to its end,
-//            T up to kMaxRamp) refined by Nelder–Mead; HRT = t_r − PoR;
-//   usable   HRT when the onset was detected; jerk and deceleration also need the fitted
-//            ramp to end inside the window with at least kMinPlateauSamples samples after
-//            it, and a root-mean-square residual of at most kMaxRms.
+//            duration, to the speed samples of the fitting window — the window's samples up
+//            to kFitWindow after the detected onset interval (the build-up and the steady
+//            phase, not the approach to a stop): D in closed form for each (t_r, T), (t_r, T)
+//            on a grid (t_r from kOnsetLead before the detected interval to its end, T from
+//            kMinRamp to kMaxRamp) refined by Nelder–Mead; HRT = t_r − PoR;
+//   usable   nothing when the fit's root-mean-square residual exceeds kMaxRms (the braking
+//            is not the profile: poor fit); else the HRT, and jerk and deceleration when
+//            the fitted ramp ends inside the window with at least kMinPlateauSamples
+//            samples after it.
 #include <optional>
 #include <string_view>
 
@@ -28,7 +31,9 @@ namespace fraccol::risk {
 inline constexpr double kOnsetThreshold = 0.5;  ///< brake onset: mean decel ≥ this [m/s²]
 inline constexpr double kStopSpeed = 0.1;       ///< the window ends below this speed [m/s]
 inline constexpr double kWindow = 10.0;          ///< the window ends by PoR + this [s]
-inline constexpr double kMaxRamp = 4.0;          ///< longest jerk ramp fitted [s]
+inline constexpr double kFitWindow = 3.0;  ///< fitted after the onset interval [s]
+inline constexpr double kMinRamp = 0.05;   ///< shortest jerk ramp fitted [s] (½ sample step)
+inline constexpr double kMaxRamp = 3.0;    ///< longest jerk ramp fitted [s]
 inline constexpr double kOnsetLead = 1.0;  ///< t_r searched up to this before the onset interval [s]
 inline constexpr int kMinPlateauSamples = 2;     ///< samples after the ramp for D and j
 inline constexpr double kMaxRms = 0.25;          ///< profile fit accepted up to this [m/s]
@@ -39,16 +44,16 @@ enum class Unusable {
   kNotReacted,        ///< no onset in the window: the HRT is right-censored at its end
   kBrakingAtPor,      ///< already braking at the PoR: no onset to measure
   kRampNotCompleted,  ///< contact, stop or log end before the ramp ended (jerk, decel only)
-  kPoorFit,           ///< the profile does not describe the braking (jerk, decel only)
+  kPoorFit,           ///< the profile does not describe the braking: nothing measured
 };
 std::string_view to_string(Unusable why);
 
 struct ReactionMeasurement {
   double window_end = 0;      ///< absolute time [s]
   double v_por = 0;           ///< speed at the PoR [m/s]
-  Unusable onset = Unusable::kNone;  ///< kNone, kNotReacted or kBrakingAtPor
+  Unusable onset = Unusable::kNone;  ///< kNone, kNotReacted, kBrakingAtPor or kPoorFit
   std::optional<double> hrt;  ///< t_r − PoR [s]
-  /// The ramp and plateau: kNone, kRampNotCompleted or kPoorFit (meaningless without hrt).
+  /// The ramp and plateau: kNone, kRampNotCompleted or kPoorFit (meaningful with an onset).
   Unusable profile = Unusable::kNone;
   std::optional<double> jerk;   ///< [m/s³], when profile = kNone
   std::optional<double> decel;  ///< [m/s²], when profile = kNone
