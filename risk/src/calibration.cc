@@ -149,8 +149,9 @@ std::optional<DistributionFit> fit_family_to(std::span<const Observation> all, F
   f.clip = clip;
   f.parameters = 2;
   std::vector<Observation> obs;
+  const double upper = clip ? clip->second : kInf;
   for (const Observation& o : all) {
-    if (o.censored && o.value >= range->second) {
+    if (o.censored && o.value >= upper) {
       ++f.left_out;
       continue;
     }

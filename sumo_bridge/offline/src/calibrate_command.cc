@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string_view>
 #include <tuple>
 #include <utility>
@@ -30,6 +31,7 @@ using risk::InputError;
 using risk::Observation;
 using json = nlohmann::ordered_json;
 
+constexpr double kQuantile9999 = 3.719;  // Φ⁻¹(0.9999), as distribution.h's unclipped range
 constexpr std::array<std::string_view, 4> kParameters = {"hrt", "jerk", "decel", "alpha"};
 constexpr std::array<std::string_view, 4> kFamilies = {"auto", "normal", "lognormal", "pmf"};
 
@@ -115,8 +117,22 @@ std::optional<ParameterFit> fit_parameter(const std::vector<Observation>& obs,
                                           const std::string& parameter, const std::string& family,
                                           std::size_t bins, json& tried) {
   std::vector<risk::DistributionFit> candidates;
+  // α's clip is open above: a rear-end responder that has not braked by the collision
+  // (censored at α = 1, beyond every observed onset) is the upper tail α describes; the
+  // written clip ends at the 99.99 % quantile. An HRT censored beyond every observed onset
+  // (no braking in the whole window) may have had no reason to brake: left out.
+  std::optional<std::pair<double, double>> clip = risk::observed_range(obs);
+  const bool open_above = parameter == "alpha" && clip;
+  if (open_above) clip->second = std::numeric_limits<double>::infinity();
   const auto family_fit = [&](risk::FitFamily f) {
-    if (auto fit = risk::fit_family(obs, f, risk::observed_range(obs))) candidates.push_back(*fit);
+    std::optional<risk::DistributionFit> fit = risk::fit_family(obs, f, clip);
+    if (!fit) return;
+    if (open_above) {
+      const double q = fit->mu + kQuantile9999 * fit->sigma;
+      fit->clip->second =
+          std::max(risk::observed_range(obs)->second, f == risk::FitFamily::kLognormal ? std::exp(q) : q);
+    }
+    candidates.push_back(*fit);
   };
   if (family == "pmf") {
     if (auto fit = risk::fit_pmf(obs, bins)) candidates.push_back(*fit);

@@ -8,8 +8,8 @@
 //                       moments). Right-censored observations (a reaction not seen before
 //                       the window ended: the value exceeds c) enter as log P(X > c) — the
 //                       survival-analysis treatment of unobserved brake onsets; a censoring
-//                       point at or above the largest observed value says nothing inside the
-//                       clip and is left out (counted). The search is bounded (σ and
+//                       point at or above the clip's upper end says nothing inside the clip
+//                       and is left out (counted). A clip open above ([lo, +∞)) keeps them. The search is bounded (σ and
 //                       |μ − mean| up to three data ranges): data piled at the clip's edges
 //                       drive a truncated family towards a uniform, and a fit that ends on
 //                       the bound is no fit (nullopt). Without a clip the fit is the plain
