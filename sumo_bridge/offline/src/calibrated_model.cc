@@ -66,8 +66,7 @@ std::string calibrated_model_yaml(const CalibratedModel& model) {
     } else {
       y << "  # not assessed (see calibration.json)\n";
     }
-    y << "  weight: 0\n"
-      << "  extra_delay: {values: [1], probs: [1]}\n";
+    y << "  weight: 0\n";
   }
   y << "\nresponders:\n";
   for (const TypeFits& t : model.types) {
