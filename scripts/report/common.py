@@ -30,6 +30,10 @@ INITIATOR_FILL = "#9db7e0"  # the initiator's box at contact: the initiator's bl
 MODEL_COLOURS = {"fractional": "#7b3fa0", "ground_truth": "#17becf", "no_reaction": "#e377c2"}
 MODEL_NAMES = {"fractional": "fractional collisions", "ground_truth": "ground truth",
                "no_reaction": "no-reaction model"}
+# A calibration's figures (calibration.py): the measured reactions olive, the fitted
+# distribution indigo.
+CALIBRATION_COLOURS = {"measured": "#6b8e23", "fitted": "#3d2fb5"}
+CALIBRATION_NAMES = {"measured": "measured reactions", "fitted": "fitted distribution"}
 DPI = 110
 
 
@@ -38,11 +42,13 @@ def count(n, noun):
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
-def meanings(levels=(), agents=(), models=()):
-    """[(meaning, colour)] of the levels, agents and verify models a figure colours."""
+def meanings(levels=(), agents=(), models=(), calibration=()):
+    """[(meaning, colour)] of the levels, agents, verify models and calibration parts a
+    figure colours."""
     return ([(NAMES[lv], COLOURS[lv]) for lv in levels]
             + [(role, AGENT_COLOURS[role]) for role in agents]
-            + [(MODEL_NAMES[m], MODEL_COLOURS[m]) for m in models])
+            + [(MODEL_NAMES[m], MODEL_COLOURS[m]) for m in models]
+            + [(CALIBRATION_NAMES[c], CALIBRATION_COLOURS[c]) for c in calibration])
 
 
 def read_conflicts(db):

@@ -9,6 +9,8 @@ Uses what DIR holds:
                                         bird's-eye views (birdseye.py, by_type_role.py)
   summary.json                          by type and role when there is no corpus
   table.png, table.txt, table.csv       the aggregate table of `fraccol verify`
+  calibration.json                      a `fraccol calibrate` report: measured reactions
+                                        and fitted distributions (calibration.py)
   report/results.csv, report/rollouts.csv
                                         HRT build-up per conflict (hrt_buildup.py); written
                                         by `fraccol report`, which then calls this script
@@ -32,6 +34,7 @@ sys.path.insert(1, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 import birdseye  # noqa: E402
 import by_type_role  # noqa: E402
+import calibration  # noqa: E402
 import common  # noqa: E402
 import hrt_buildup  # noqa: E402
 import plot_table  # noqa: E402  (scripts/plot_table.py: the colours of the verify table)
@@ -160,6 +163,22 @@ def table_section(directory):
     return "<h2>Aggregate table</h2>" + "".join(parts) if parts else ""
 
 
+def calibration_section(directory, out_dir):
+    """A `fraccol calibrate` report: its counts by reason and one figure per fitted key."""
+    path = os.path.join(directory, "calibration.json")
+    if not os.path.isfile(path):
+        return ""
+    with open(path, encoding="utf-8") as f:
+        report = json.load(f)
+    counts = report["counts"]
+    reasons = ", ".join(f"{html.escape(k)} {v}" for k, v in counts["onset"].items())
+    profile = ", ".join(f"{html.escape(k)} {v}" for k, v in counts["profile"].items())
+    return (f"<h2>Calibration</h2><p>{counts['scenes']} conflicts; onset: {reasons}; "
+            f"jerk and deceleration: {profile}.</p>"
+            + "".join(figure(png, caption, calibration.MEANINGS)
+                      for png, caption in calibration.plot(report, out_dir)))
+
+
 def conflict_sections(directory, out_dir, db, top):
     """HRT build-up and bird's-eye figures of the `top` conflicts of largest fc."""
     results_csv = os.path.join(out_dir, "results.csv")
@@ -202,6 +221,7 @@ def build(directory, top):
         body.append(overview(db))
         body.append(by_release(db))
     body.append(table_section(directory))
+    body.append(calibration_section(directory, out_dir))
     source = db or (summary if os.path.isfile(summary) else None)
     if source:
         by_type, by_role = by_type_role.totals(source)

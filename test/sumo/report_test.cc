@@ -250,6 +250,30 @@ TEST(Report, VerifyFigureShareNoColourWithTheLevelsInChromium) {
   EXPECT_EQ(meaning("L0 severe"), 1);          // and the page legend's
 }
 
+TEST(Report, CalibrationFiguresInChromium) {
+  // 120 benchmark scenes (synthetic NIEON humans), calibrated with groups of 10, reported:
+  // one figure per fitted key, measured reactions and fitted distribution declared.
+  const fs::path dir = test::fresh_test_dir("fraccol_report");
+  if (const std::string why = missing_tools(dir); !why.empty()) GTEST_SKIP() << why;
+  ASSERT_EQ(fraccol("benchmark --scenes 120 --out " + (dir / "b").string(), dir).code, 0);
+  const fs::path cal = dir / "cal";
+  fs::create_directories(cal);
+  const Result c = fraccol("calibrate --scenes " + (dir / "b/scenes.csv").string() + " --meta " +
+                               (dir / "b/meta.csv").string() + " --min-conflicts 10 --out " +
+                               (cal / "model.yaml").string(),
+                           dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  ASSERT_EQ(fraccol("report " + cal.string(), dir).code, 0);
+  const std::string page = slurp(cal / "report.html");
+  EXPECT_NE(page.find("<h2>Calibration</h2>"), std::string::npos);
+  const std::string dom = chromium("--dump-dom --window-size=1280,2000", cal / "report.html", dir);
+  test::expect_readable_figures(dom);
+  const auto colours = test::page_colours(dom);
+  EXPECT_GE(std::count_if(colours.begin(), colours.end(),
+                          [](const auto& m) { return m.first == "fitted distribution"; }),
+            5);  // default and the four groups
+}
+
 TEST(ReportPageChecks, TheOldVerifyColoursClashWithTheLevelLegend) {
   // Before issue 17 the verify figure drew the no-reaction model red and ground truth green
   // under a legend where red is L0 and green no collision: the check must see that.

@@ -63,10 +63,12 @@ void export_and_score(const ReportArgs& args, const fs::path& corpus, const fs::
 fs::path run_report(const ReportArgs& args) {
   const fs::path corpus = args.dir / "corpus.sqlite";
   const bool has_corpus = fs::is_regular_file(corpus);
-  if (!has_corpus && !fs::is_regular_file(args.dir / "table.csv")) {
+  if (!has_corpus && !fs::is_regular_file(args.dir / "table.csv") &&
+      !fs::is_regular_file(args.dir / "calibration.json")) {
     throw risk::InputError(args.dir.string(), 0, "",
                            "nothing to report: DIR must be a run or sweep directory (with a "
-                           "corpus.sqlite) or a `fraccol verify` output (with a table.csv)");
+                           "corpus.sqlite) or a `fraccol verify` output (with a table.csv) "
+                           "or a `fraccol calibrate` output (with a calibration.json)");
   }
   if (args.top < 1) {
     throw risk::InputError("", 0, "--top", "must be at least 1, got " + std::to_string(args.top));
