@@ -7,7 +7,8 @@
 // type; the logged first contact and the no-reaction collision by the embedded default
 // model's geometry), its responder's reaction measured (risk/reaction_measurement.h), and the
 // measurements fitted per agent type and group (risk/calibration.h): `default` of a type
-// pools all its conflicts, a group gets its own key for each parameter with at least
+// pools its conflicts (for the HRT, those with fixed timing), a group gets its own key for
+// each parameter with at least
 // --min-conflicts uncensored measurements; rear-end conflicts whose looming reaches
 // 0.2 s⁻¹ before the no-reaction collision give Markkula 2016's α = (t_B − t_0.2) /
 // (t_C − t_0.2) instead of a fixed HRT for their group. Writes MODEL.yaml
