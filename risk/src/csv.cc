@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <system_error>
 #include <utility>
 
@@ -42,36 +43,63 @@ std::ifstream open_input(const std::filesystem::path& file, const std::string& n
 
 Reader::Reader(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
 
-bool Reader::read_physical_line(std::string& out) {
-  // std::getline with a bound: a file without line ends (a binary file, /dev/zero) is an
-  // error after kMaxLineBytes, not a string that grows until memory runs out.
-  out.clear();
-  std::streambuf& buf = *in_.rdbuf();
-  int c = buf.sbumpc();
-  if (c == std::char_traits<char>::eof()) return false;
+bool Reader::read_physical_line() {
+  // istream::getline with a bound: a file without line ends (a binary file, /dev/zero) is an
+  // error after kMaxLineBytes, not a string that grows until memory runs out. It stores at
+  // most kMaxLineBytes characters and fails when the line goes on past them.
+  if (!buffer_) buffer_ = std::make_unique_for_overwrite<char[]>(kMaxLineBytes + 1);
+  in_.getline(buffer_.get(), static_cast<std::streamsize>(kMaxLineBytes + 1));
+  const auto got = static_cast<std::size_t>(in_.gcount());
+  if (got == 0) return false;  // end of input (an empty line still extracts its line end)
   ++line_;
-  for (; c != std::char_traits<char>::eof() && c != '\n'; c = buf.sbumpc()) {
-    if (out.size() == kMaxLineBytes) {
-      throw InputError(file_, line_, "",
-                       "line longer than " + std::to_string(kMaxLineBytes) +
-                           " bytes (is this a CSV file?)");
-    }
-    out.push_back(static_cast<char>(c));
+  if (in_.fail()) {
+    throw InputError(file_, line_, "",
+                     "line longer than " + std::to_string(kMaxLineBytes) +
+                         " bytes (is this a CSV file?)");
   }
-  if (!out.empty() && out.back() == '\r') out.pop_back();
-  if (line_ == 1 && out.starts_with(kUtf8Bom)) out.erase(0, kUtf8Bom.size());
+  text_ = std::string_view(buffer_.get(), in_.eof() ? got : got - 1);  // without its '\n'
+  if (text_.ends_with('\r')) text_.remove_suffix(1);
+  if (line_ == 1 && text_.starts_with(kUtf8Bom)) text_.remove_prefix(kUtf8Bom.size());
   return true;
 }
 
 std::optional<Record> Reader::next() {
-  std::string& text = line_buffer_;  // reused: most lines fit the capacity of the last one
-  do {
-    if (!read_physical_line(text)) return std::nullopt;
-  } while (text.empty());
-
   Record record;
+  if (!next(record)) return std::nullopt;
+  return record;
+}
+
+bool Reader::next(Record& record) {
+  do {
+    if (!read_physical_line()) return false;
+  } while (text_.empty());
   record.line = line_;
-  record.cells.reserve(cells_per_record_);
+  if (text_.find('"') != std::string_view::npos) {
+    split_quoted(record);
+    return true;
+  }
+  // No quotes: the cells are the runs between commas, assigned into the record's strings.
+  std::size_t n = 0;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text_.find(',', start);
+    const std::string_view cell =
+        text_.substr(start, comma == std::string_view::npos ? comma : comma - start);
+    if (n == record.cells.size()) record.cells.emplace_back();
+    record.cells[n++].assign(cell);
+    if (comma == std::string_view::npos) break;
+    if (n == kMaxCells) {
+      throw InputError(file_, line_, "",
+                       "cell " + std::to_string(n) + ": more than " + std::to_string(kMaxCells) +
+                           " cells in one record");
+    }
+    start = comma + 1;
+  }
+  record.cells.resize(n);
+  return true;
+}
+
+void Reader::split_quoted(Record& record) {
+  record.cells.clear();
   std::string cell;
   bool in_quotes = false;
   bool after_quote = false;  // the current cell was quoted and its closing quote seen
@@ -80,6 +108,7 @@ std::optional<Record> Reader::next() {
                      "cell " + std::to_string(record.cells.size() + 1) + ": " + message);
   };
   for (;;) {
+    const std::string_view text = text_;
     for (std::size_t i = 0; i < text.size(); ++i) {
       const char c = text[i];
       if (in_quotes) {
@@ -114,7 +143,7 @@ std::optional<Record> Reader::next() {
     }
     if (!in_quotes) break;
     // RFC 4180: a quoted field may span lines; the line end is part of the value.
-    if (!read_physical_line(text)) {
+    if (!read_physical_line()) {
       throw InputError(file_, record.line, "",
                        "quoted cell " + std::to_string(record.cells.size() + 1) +
                            " has no closing quote before the end of the file");
@@ -127,8 +156,6 @@ std::optional<Record> Reader::next() {
     cell += '\n';
   }
   record.cells.push_back(std::move(cell));
-  cells_per_record_ = record.cells.size();
-  return record;
 }
 
 Header::Header(const Record& header, std::span<const Column> columns, std::string file)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -40,16 +41,22 @@ class Reader {
   /// The next non-blank record, or nullopt at end of input; throws InputError on broken
   /// quoting (a stray quote in an unquoted cell, text after a closing quote, no closing quote).
   std::optional<Record> next();
+  /// The same into `record`, reusing its cells' storage (no allocation per record once the
+  /// cells have grown to their size); false at end of input.
+  bool next(Record& record);
   const std::string& file() const { return file_; }
 
  private:
-  bool read_physical_line(std::string& out);
+  /// The next physical line without its line end, into text_; false at end of input.
+  bool read_physical_line();
+  /// Splits a line with quotes (the general RFC 4180 path; may read further lines).
+  void split_quoted(Record& record);
 
   std::istream& in_;
   std::string file_;
-  std::size_t line_ = 0;  ///< physical lines consumed so far
-  std::string line_buffer_;            ///< the physical line being split
-  std::size_t cells_per_record_ = 0;  ///< of the previous record, to reserve
+  std::size_t line_ = 0;                ///< physical lines consumed so far
+  std::unique_ptr<char[]> buffer_;      ///< kMaxLineBytes + 1 bytes: one physical line
+  std::string_view text_;               ///< the physical line being split, in buffer_
 };
 
 /// A column a reader knows; a reader lists its columns once and refers to them by index.

@@ -74,15 +74,15 @@ struct SceneRow {
 /// The number in `column`, which must lie in `range` (plausible.h).
 double plausible(const csv::Row& row, std::size_t column, const PlausibleRange& range) {
   const double value = row.number(column);
-  if (const std::string why = outside(range, value); !why.empty()) row.fail(column, why);
-  return value;
+  if (value >= range.lo && value <= range.hi) return value;  // outside()'s test, without a string
+  row.fail(column, outside(range, value));
 }
 
-SceneRow parse_scene_row(const csv::Row& row) {
-  SceneRow out;
+// Parses into `out`, reusing its strings' storage.
+void parse_scene_row(const csv::Row& row, SceneRow& out) {
   out.line = row.line();
-  out.scene_id = row.required_text(kSceneId);
-  out.agent_id = row.required_text(kAgentId);
+  out.scene_id.assign(row.required_text(kSceneId));
+  out.agent_id.assign(row.required_text(kAgentId));
   const std::string_view type_name = row.text(kAgentType);
   const std::optional<AgentType> type = parse_agent_type(type_name);
   if (!type) {
@@ -98,8 +98,8 @@ SceneRow parse_scene_row(const csv::Row& row) {
   out.state.speed = plausible(row, kSpeed, kPlausibleSpeed);
   out.length = plausible(row, kLength, kPlausibleLength);
   out.width = plausible(row, kWidth, kPlausibleWidth);
+  out.mass.reset();
   if (row.optional_text(kMass)) out.mass = plausible(row, kMass, kPlausibleMass);
-  return out;
 }
 
 std::string mass_text(std::optional<double> mass) {
@@ -164,6 +164,10 @@ class SceneBuilder {
   // Type and body dimensions describe the agent, not a sample: they may not change.
   void check_constant(const AgentBuilder& agent, const SceneRow& row) const {
     const Trajectory& t = agent.trajectory;
+    if (row.type == t.type && row.length == t.length && row.width == t.width &&
+        row.mass == t.mass) {
+      return;
+    }
     const std::string since = " given on line " + std::to_string(agent.first_line);
     if (row.type != t.type) {
       fail(row, "agent_type",
@@ -188,6 +192,7 @@ class SceneBuilder {
 
   void check_time(const AgentBuilder& agent, const SceneRow& row) const {
     const double previous = agent.trajectory.samples.back().t;
+    if (row.state.t > previous) return;
     const std::string where = " on line " + std::to_string(agent.last_line);
     if (row.state.t == previous) {
       fail(row, "t",
@@ -280,17 +285,19 @@ struct SceneReader::Impl {
         reader(stream, name),
         header(csv::read_header(reader, kSceneColumns, "file is empty: no header and no scenes")) {}
 
-  // The next row parsed, or nullopt at end of input.
-  std::optional<SceneRow> read_row() {
-    const std::optional<csv::Record> record = reader.next();
-    if (!record) return std::nullopt;
-    return parse_scene_row(csv::Row(header, *record));
+  // The next row parsed into `row`; false at end of input.
+  bool read_row() {
+    if (!reader.next(record)) return false;
+    parse_scene_row(csv::Row(header, record), row);
+    return true;
   }
 
   std::ifstream stream;
   csv::Reader reader;
   csv::Header header;
-  std::optional<SceneRow> pending;  ///< first row of the next scene, already read
+  csv::Record record;  ///< reused for every row, as is `row`
+  SceneRow row;
+  bool pending = false;  ///< `row` is the first row of the next scene, already read
   std::unordered_map<std::string, std::size_t> finished;  ///< scene id → its first line
 };
 
@@ -302,28 +309,26 @@ SceneReader& SceneReader::operator=(SceneReader&&) noexcept = default;
 
 std::optional<Scene> SceneReader::next() {
   Impl& s = *impl_;
-  std::optional<SceneRow> row = std::exchange(s.pending, std::nullopt);
-  if (!row) row = s.read_row();
-  if (!row) {
+  const SceneRow& row = s.row;
+  if (!std::exchange(s.pending, false) && !s.read_row()) {
     if (s.finished.empty()) {
       throw InputError(name_, s.header.line(), "", "header but no data rows: no scenes");
     }
     return std::nullopt;
   }
-  if (const auto it = s.finished.find(row->scene_id); it != s.finished.end()) {
-    throw InputError(name_, row->line, "scene_id",
-                     "scene " + quote(row->scene_id) +
+  if (const auto it = s.finished.find(row.scene_id); it != s.finished.end()) {
+    throw InputError(name_, row.line, "scene_id",
+                     "scene " + quote(row.scene_id) +
                          " reappears after another scene; its first block started on line " +
                          std::to_string(it->second) + " and a scene's rows must be contiguous");
   }
-  SceneBuilder builder(name_, *row);
-  const std::size_t first_line = row->line;
-  const std::string id = row->scene_id;
-  while (row && row->scene_id == id) {
-    builder.add(*row);
-    row = s.read_row();
-  }
-  s.pending = std::move(row);
+  SceneBuilder builder(name_, row);
+  const std::size_t first_line = row.line;
+  const std::string id = row.scene_id;
+  do {
+    builder.add(row);
+    s.pending = s.read_row();
+  } while (s.pending && row.scene_id == id);
   Scene scene = std::move(builder).finish();
   s.finished.emplace(id, first_line);
   return scene;
