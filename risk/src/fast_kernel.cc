@@ -108,6 +108,24 @@ bool segment_interval(const RolloutSetup& setup, const OrientedBox& ib, const Ve
   return true;
 }
 
+// Broad phase of append_blocked_intervals: given segment j out of `reach` of `p`, the last
+// segment up to j_end that is surely out of reach too. The path is no longer than its
+// arclength, so from the start q of segment j + 1 every point within arclength σ of it lies
+// at least |p − q| − σ from p: the segments that end within σ = |p − q| − reach of q are
+// skipped. The margins cover rounding and the gaps of at most 1e-9 rad × length that merging
+// nearly collinear steps leaves between segments (path.h); a skipped segment would have been
+// skipped by the exact test, so the intervals are the same.
+std::size_t last_out_of_reach(const Path& path, std::size_t j, const Vec2& p, double reach,
+                              std::size_t j_end) {
+  if (j + 1 >= j_end) return j;
+  const PathSegment& next = path.segments()[j + 1];
+  const double slack = (next.start - p).norm() - reach;
+  if (!(slack > 1e-3)) return j;
+  const std::size_t last = path.segment_index(next.s0 + slack * (1 - 1e-6) - 1e-3);
+  if (last <= j + 1) return j;
+  return last > j_end ? j_end : last - 1;  // `last` itself may reach
+}
+
 // Appends sample k's merged intervals to `out` (which may hold earlier samples' intervals).
 // `memo`, when given, has one entry per path segment and is reused across samples.
 void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo, double s_hi,
@@ -122,8 +140,10 @@ void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s
   for (std::size_t j = setup.path.segment_index(s_lo - kMargin); j <= j_end; ++j) {
     const PathSegment& seg = segments[j];
     if (distance_to_segment(ib.center, seg, std::max(seg.s0, s_lo - kMargin),
-                            std::min(seg.s1, s_hi + kMargin)) >= reach)
+                            std::min(seg.s1, s_hi + kMargin)) >= reach) {
+      j = last_out_of_reach(setup.path, j, ib.center, reach, j_end);
       continue;
+    }
     double lo = 0, hi = 0;
     bool ok = false;
     SegmentMemo* m = memo ? &(*memo)[j] : nullptr;
