@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <system_error>
@@ -196,9 +197,47 @@ Header read_header(Reader& reader, std::span<const Column> columns,
   return Header(*header, columns, reader.file());
 }
 
+namespace {
+
+// The plain decimals that most cells hold, -?d+(.d+)? with at most 15 significant digits
+// after leading zeros, read exactly: the digits form an integer m < 2^53 and the value is
+// m / 10^f (f ≤ 22 fraction digits), both exact doubles, so the one division is correctly
+// rounded, which is what from_chars returns. Anything else returns false for from_chars.
+bool plain_decimal(std::string_view cell, double& value) {
+  static constexpr std::array<double, 23> kPow10 = {
+      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const bool negative = !cell.empty() && cell[0] == '-';
+  const std::size_t start = negative ? 1 : 0;
+  std::uint64_t m = 0;
+  int digits = 0;     // significant digits in m
+  int fraction = -1;  // digits after the point; -1 before it
+  std::size_t i = start;
+  for (; i < cell.size(); ++i) {
+    const char c = cell[i];
+    if (c >= '0' && c <= '9') {
+      m = 10 * m + static_cast<std::uint64_t>(c - '0');
+      if (m != 0) ++digits;
+      if (fraction >= 0) ++fraction;
+    } else if (c == '.' && fraction < 0 && i > start) {
+      fraction = 0;
+    } else {
+      return false;
+    }
+  }
+  if (i == start || fraction == 0 || digits > 15 || fraction > 22) return false;
+  const double magnitude =
+      static_cast<double>(m) / kPow10[static_cast<std::size_t>(std::max(fraction, 0))];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+}  // namespace
+
 ParsedNumber parse_number(std::string_view cell) {
   if (cell.empty()) return {0, "value is empty; a number is required"};
   double value = 0;
+  if (plain_decimal(cell, value)) return {value, ""};
   const char* end = cell.data() + cell.size();
   const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
   if (ec == std::errc::result_out_of_range) {

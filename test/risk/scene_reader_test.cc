@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -414,6 +419,38 @@ TEST(SceneReader, RejectsImplausiblePosition) {
 TEST(SceneReader, RejectsImplausibleTime) {
   expect_scene_error(kHeader, {"s,a,passenger,1e300,0,0,0,1,4,2"}, 2, "t",
                      {"must be in [-1e+07, 1e+07] s, got 1e+300"});
+}
+
+// The reader's own path for plain decimals must give exactly what std::from_chars gives, on
+// every shape of cell: signs, leading zeros, 1-17 significant digits, 0-24 fraction digits
+// (those past its limits go to from_chars), and integers.
+TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
+  std::mt19937_64 rng(14);
+  std::vector<std::string> cells;
+  std::string text = std::string(kHeader) + "\n";
+  for (int i = 0; i < 20000; ++i) {
+    const int int_digits = static_cast<int>(rng() % 9);  // |x| < 1e8 (plausible positions)
+    const int frac_digits = static_cast<int>(rng() % 25);
+    std::string cell = rng() % 2 ? "-" : "";
+    for (int d = 0; d < std::max(int_digits, 1); ++d) cell += static_cast<char>('0' + rng() % 10);
+    if (frac_digits > 0) {
+      cell += '.';
+      for (int d = 0; d < frac_digits; ++d) cell += static_cast<char>('0' + rng() % 10);
+    }
+    cells.push_back(cell);
+    text += "s,a,passenger," + std::to_string(i) + "," + cell + ",0,0,0,4,2\n";
+  }
+  text += "s,b,passenger,0,0,0,0,0,4,2\n";
+  const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
+  ASSERT_EQ(scenes.size(), 1u);
+  const std::vector<AgentState>& samples = scenes[0].agents[0].samples;
+  ASSERT_EQ(samples.size(), cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    double expected = 0;
+    std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), expected);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(samples[i].x), std::bit_cast<std::uint64_t>(expected))
+        << cells[i];
+  }
 }
 
 // Bounded memory on any input: a file without line ends, or a record of very many cells,
