@@ -64,12 +64,6 @@ bool Reader::read_physical_line() {
   return true;
 }
 
-std::optional<Record> Reader::next() {
-  Record record;
-  if (!next(record)) return std::nullopt;
-  return record;
-}
-
 bool Reader::next(Record& record) {
   do {
     if (!read_physical_line()) return false;
@@ -79,34 +73,35 @@ bool Reader::next(Record& record) {
     split_quoted(record);
     return true;
   }
-  // No quotes: the cells are the runs between commas, assigned into the record's strings.
-  std::size_t n = 0;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = text_.find(',', start);
-    const std::string_view cell =
-        text_.substr(start, comma == std::string_view::npos ? comma : comma - start);
-    if (n == record.cells.size()) record.cells.emplace_back();
-    record.cells[n++].assign(cell);
-    if (comma == std::string_view::npos) break;
-    if (n == kMaxCells) {
-      throw InputError(file_, line_, "",
-                       "cell " + std::to_string(n) + ": more than " + std::to_string(kMaxCells) +
-                           " cells in one record");
+  // No quotes: the cells are the runs between commas, viewed where they are.
+  record.cells.clear();
+  const char* cell = text_.data();
+  const char* const end = cell + text_.size();
+  for (const char* c = cell;; ++c) {
+    if (c == end) {
+      record.cells.emplace_back(cell, static_cast<std::size_t>(c - cell));
+      return true;
     }
-    start = comma + 1;
+    if (*c != ',') continue;
+    record.cells.emplace_back(cell, static_cast<std::size_t>(c - cell));
+    if (record.cells.size() == kMaxCells) {
+      throw InputError(file_, line_, "",
+                       "cell " + std::to_string(kMaxCells) + ": more than " +
+                           std::to_string(kMaxCells) + " cells in one record");
+    }
+    cell = c + 1;
   }
-  record.cells.resize(n);
-  return true;
 }
 
 void Reader::split_quoted(Record& record) {
-  record.cells.clear();
+  std::vector<std::string>& cells = record.unquoted;
+  cells.clear();
   std::string cell;
   bool in_quotes = false;
   bool after_quote = false;  // the current cell was quoted and its closing quote seen
   const auto fail = [&](const std::string& message) {
     throw InputError(file_, line_, "",
-                     "cell " + std::to_string(record.cells.size() + 1) + ": " + message);
+                     "cell " + std::to_string(cells.size() + 1) + ": " + message);
   };
   for (;;) {
     const std::string_view text = text_;
@@ -123,10 +118,10 @@ void Reader::split_quoted(Record& record) {
           after_quote = true;
         }
       } else if (c == ',') {
-        if (record.cells.size() + 1 == kMaxCells) {
+        if (cells.size() + 1 == kMaxCells) {
           fail("more than " + std::to_string(kMaxCells) + " cells in one record");
         }
-        record.cells.push_back(std::move(cell));
+        cells.push_back(std::move(cell));
         cell.clear();
         after_quote = false;
       } else if (after_quote) {
@@ -146,23 +141,24 @@ void Reader::split_quoted(Record& record) {
     // RFC 4180: a quoted field may span lines; the line end is part of the value.
     if (!read_physical_line()) {
       throw InputError(file_, record.line, "",
-                       "quoted cell " + std::to_string(record.cells.size() + 1) +
+                       "quoted cell " + std::to_string(cells.size() + 1) +
                            " has no closing quote before the end of the file");
     }
     if (cell.size() > kMaxLineBytes) {
       throw InputError(file_, record.line, "",
-                       "quoted cell " + std::to_string(record.cells.size() + 1) +
+                       "quoted cell " + std::to_string(cells.size() + 1) +
                            " is longer than " + std::to_string(kMaxLineBytes) + " bytes");
     }
     cell += '\n';
   }
-  record.cells.push_back(std::move(cell));
+  cells.push_back(std::move(cell));
+  record.cells.assign(cells.begin(), cells.end());
 }
 
 Header::Header(const Record& header, std::span<const Column> columns, std::string file)
     : columns_(columns.begin(), columns.end()),
       cell_of_(columns.size(), -1),
-      cells_(header.cells),
+      cells_(header.cells.begin(), header.cells.end()),
       file_(std::move(file)),
       line_(header.line) {
   for (std::size_t i = 0; i < cells_.size(); ++i) {
@@ -192,42 +188,47 @@ Header::Header(const Record& header, std::span<const Column> columns, std::strin
 
 Header read_header(Reader& reader, std::span<const Column> columns,
                    std::string_view empty_message) {
-  const std::optional<Record> header = reader.next();
-  if (!header) throw InputError(reader.file(), 0, "", std::string(empty_message));
-  return Header(*header, columns, reader.file());
+  Record header;
+  if (!reader.next(header)) throw InputError(reader.file(), 0, "", std::string(empty_message));
+  return Header(header, columns, reader.file());
 }
 
 namespace {
 
-// The plain decimals that most cells hold, -?d+(.d+)? with at most 15 significant digits
-// after leading zeros, read exactly: the digits form an integer m < 2^53 and the value is
-// m / 10^f (f ≤ 22 fraction digits), both exact doubles, so the one division is correctly
-// rounded, which is what from_chars returns. Anything else returns false for from_chars.
+// The plain decimals that most cells hold, -?d+(.d+)?, read exactly when their digits form
+// an integer m ≤ 2^53 and there are at most 22 fraction digits f: m and 10^f are exact
+// doubles, so the one division m / 10^f is correctly rounded, which is what from_chars
+// returns. Anything else returns false for from_chars.
 bool plain_decimal(std::string_view cell, double& value) {
   static constexpr std::array<double, 23> kPow10 = {
       1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const bool negative = !cell.empty() && cell[0] == '-';
-  const std::size_t start = negative ? 1 : 0;
+  const char* p = cell.data();
+  const char* const end = p + cell.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  const char* const first = p;
   std::uint64_t m = 0;
-  int digits = 0;     // significant digits in m
-  int fraction = -1;  // digits after the point; -1 before it
-  std::size_t i = start;
-  for (; i < cell.size(); ++i) {
-    const char c = cell[i];
-    if (c >= '0' && c <= '9') {
-      m = 10 * m + static_cast<std::uint64_t>(c - '0');
-      if (m != 0) ++digits;
-      if (fraction >= 0) ++fraction;
-    } else if (c == '.' && fraction < 0 && i > start) {
-      fraction = 0;
-    } else {
-      return false;
+  const auto digits = [&] {
+    for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+      m = 10 * m + static_cast<std::uint64_t>(*p - '0');
     }
+  };
+  digits();
+  if (p == first) return false;
+  std::size_t fraction = 0;
+  if (p != end) {
+    if (*p != '.') return false;
+    const char* const point = p++;
+    digits();
+    fraction = static_cast<std::size_t>(p - point - 1);
+    if (p != end || fraction == 0) return false;
   }
-  if (i == start || fraction == 0 || digits > 15 || fraction > 22) return false;
-  const double magnitude =
-      static_cast<double>(m) / kPow10[static_cast<std::size_t>(std::max(fraction, 0))];
+  // At most 19 digits cannot overflow m; more (or m > 2^53) go to from_chars.
+  if (p - first - (fraction > 0) > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) {
+    return false;
+  }
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];
   value = negative ? -magnitude : magnitude;
   return true;
 }

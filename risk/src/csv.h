@@ -27,10 +27,12 @@ std::ifstream open_input(const std::filesystem::path& file, const std::string& n
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 inline constexpr std::size_t kMaxCells = 256;
 
-/// One logical CSV record.
+/// One logical CSV record. Its cells view the reader's line buffer, or `unquoted` for a
+/// record with quotes: they are valid until the reader's next call.
 struct Record {
-  std::vector<std::string> cells;
+  std::vector<std::string_view> cells;
   std::size_t line = 0;  ///< 1-based physical line the record starts on
+  std::vector<std::string> unquoted;  ///< the cells of a record with quotes, unescaped
 };
 
 /// Pulls records one at a time from a stream it does not own.
@@ -38,11 +40,9 @@ class Reader {
  public:
   /// `file` names the stream in error messages.
   Reader(std::istream& in, std::string file);
-  /// The next non-blank record, or nullopt at end of input; throws InputError on broken
-  /// quoting (a stray quote in an unquoted cell, text after a closing quote, no closing quote).
-  std::optional<Record> next();
-  /// The same into `record`, reusing its cells' storage (no allocation per record once the
-  /// cells have grown to their size); false at end of input.
+  /// The next non-blank record into `record` (reusing its storage: no allocation per
+  /// record), false at end of input; throws InputError on broken quoting (a stray quote in
+  /// an unquoted cell, text after a closing quote, no closing quote).
   bool next(Record& record);
   const std::string& file() const { return file_; }
 

@@ -344,8 +344,9 @@ std::map<std::string, SceneMeta> read_meta(const std::filesystem::path& file) {
   csv::Reader reader(stream, name);
   const csv::Header header = csv::read_header(reader, kMetaColumns, "file is empty: no header");
   std::map<std::string, SceneMeta> out;
-  while (const std::optional<csv::Record> record = reader.next()) {
-    const csv::Row row(header, *record);
+  csv::Record record;
+  while (reader.next(record)) {
+    const csv::Row row(header, record);
     const std::string id(row.required_text(kMetaSceneId));
     const auto [it, inserted] = out.emplace(id, parse_meta_row(row));
     if (!inserted) {

@@ -422,8 +422,8 @@ TEST(SceneReader, RejectsImplausibleTime) {
 }
 
 // The reader's own path for plain decimals must give exactly what std::from_chars gives, on
-// every shape of cell: signs, leading zeros, 1-17 significant digits, 0-24 fraction digits
-// (those past its limits go to from_chars), and integers.
+// every shape of cell: signs, leading zeros, 1-32 digits, 0-24 fraction digits (those past
+// its limits go to from_chars), and integers.
 TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
   std::mt19937_64 rng(14);
   std::vector<std::string> cells;
