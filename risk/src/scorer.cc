@@ -214,9 +214,11 @@ class Windows {
   const RolloutSetup& first_setup() const { return first_->setup(); }
   void build_kernel(std::span<const ResponderMotion> reach) { first_->build_kernel(reach); }
 
-  /// Each motion's window (0 first, 1 whole) and first hit in it.
+  /// Each motion's window (0 first, 1 whole) and first hit in it; `resolved` when the
+  /// resolution test already found the motion resolved without contact in the first window.
   struct Hit {
     int window, index;
+    bool resolved = false;
   };
   std::vector<Hit> hits(std::span<const ResponderMotion> motions) {
     const std::vector<int> first = first_->hits(motions);
@@ -225,7 +227,10 @@ class Windows {
     std::vector<std::size_t> which;
     for (std::size_t i = 0; i < motions.size(); ++i) {
       out[i] = {0, first[i]};
-      if (first[i] < 0 && !whole_ && !first_->outcome(motions[i], -1).resolved) {
+      if (first[i] >= 0 || whole_) continue;
+      if (first_->outcome(motions[i], -1).resolved) {
+        out[i].resolved = true;  // no_contact() of it, without running the test again
+      } else {
         on.push_back(motions[i]);
         which.push_back(i);
       }
@@ -241,6 +246,12 @@ class Windows {
     return out;
   }
   Window& window(int w) { return w == 0 ? *first_ : *rest_; }
+  RolloutOutcome outcome(const ResponderMotion& m, const Hit& h) {
+    return h.resolved ? RolloutOutcome{} : window(h.window).outcome(m, h.index);
+  }
+  RolloutOutcome grid_outcome(const ResponderMotion& m, const Hit& h) {
+    return h.resolved ? RolloutOutcome{} : window(h.window).grid_outcome(m, h.index);
+  }
   void share_logged(const RolloutOutcome& logged) {
     logged_ = logged;
     first_->share_logged(*logged_);
@@ -282,11 +293,8 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
   const std::vector<Windows::Hit> baseline_hits = windows.hits(baselines);
   clock.lap(&ScoreTimings::kernel);
   ConflictScore score;
-  const auto outcome = [&](const ResponderMotion& m, const Windows::Hit& h) {
-    return windows.window(h.window).outcome(m, h.index);
-  };
-  score.nrm = outcome(baselines[0], baseline_hits[0]);
-  score.logged = outcome(baselines[1], baseline_hits[1]);
+  score.nrm = windows.outcome(baselines[0], baseline_hits[0]);
+  score.logged = windows.outcome(baselines[1], baseline_hits[1]);
   windows.share_logged(score.logged);
 
   double t02 = -1;
@@ -307,8 +315,7 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
   clock.lap(&ScoreTimings::kernel);
   // Reduce in grid order: the result never depends on how the hits were computed.
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const RolloutOutcome outcome =
-        windows.window(hits[i].window).grid_outcome(motions[i], hits[i].index);
+    const RolloutOutcome outcome = windows.grid_outcome(motions[i], hits[i]);
     score.pmf[outcome.level] += grid[i].weight;
     if (!outcome.resolved) score.p_unresolved += grid[i].weight;
     score.expected_injury_risk += grid[i].weight * outcome.injury_risk;
