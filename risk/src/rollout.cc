@@ -101,10 +101,30 @@ class SampleInterval {
   double turn_, t0_, dt_, s0_, ds_, v0_, dv_;
 };
 
-// Signed box separation shifted so that overlap (boxes_overlap) is exactly g < 0.
+// The responder's box on segment j (the one that contains s).
+FramedBox frame_on(const RolloutSetup& setup, double s, std::size_t j) {
+  const PathSegment& seg = setup.path.segments()[j];
+  const Trajectory& r = setup.conflict->responder;
+  return {{seg.start + (s - seg.s0) * seg.direction, seg.heading, r.length, r.width},
+          setup.segment_axes[j]};
+}
+
+// Path::segment_index(s), walked from the segment `j` of a nearby arclength (the
+// refinement's arclengths lie within one sample step); `j` becomes the result.
+std::size_t segment_near(const Path& path, double s, std::size_t& j) {
+  const auto& segments = path.segments();
+  if (j >= segments.size() || std::isnan(s)) return j = path.segment_index(s);
+  while (j + 1 < segments.size() && segments[j + 1].s0 <= s) ++j;
+  while (j > 0 && segments[j].s0 > s) --j;
+  return j;
+}
+
+// Signed box separation shifted so that overlap (boxes_overlap) is exactly g < 0; `segment`
+// as for segment_near.
 double overlap_margin(const RolloutSetup& setup, const SampleInterval& interval,
-                      const ResponderMotion& motion, double t) {
-  const FramedBox b = responder_frame(setup, motion_s(motion, t, interval.s_logged(t)));
+                      const ResponderMotion& motion, double t, std::size_t& segment) {
+  const double s = motion_s(motion, t, interval.s_logged(t));
+  const FramedBox b = frame_on(setup, s, segment_near(setup.path, s, segment));
   return box_separation(interval.initiator(t), b) + kTouchTolerance;
 }
 
@@ -132,13 +152,14 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
   constexpr double kPenetrationTolerance = 1e-4;  // [m]
   const SampleInterval interval(setup, k);
   double lo = interval.t0(), hi = interval.t1();
-  double g_lo = overlap_margin(setup, interval, motion, lo);
-  double g_hi = overlap_margin(setup, interval, motion, hi);
+  std::size_t segment = setup.path.segments().size();  // none yet
+  double g_lo = overlap_margin(setup, interval, motion, lo, segment);
+  double g_hi = overlap_margin(setup, interval, motion, hi, segment);
   int side = 0;
   while (hi - lo > setup.tolerance && g_hi < -kPenetrationTolerance) {
     double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-    const double g = overlap_margin(setup, interval, motion, t);
+    const double g = overlap_margin(setup, interval, motion, t, segment);
     if (g < 0) {
       hi = t;
       g_hi = g;
@@ -207,11 +228,7 @@ OrientedBox responder_box(const RolloutSetup& setup, double s) {
 
 FramedBox responder_frame(const RolloutSetup& setup, double s) {
   // Path::pose_at, keeping the segment's index for its heading vector.
-  const std::size_t j = setup.path.segment_index(s);
-  const PathSegment& seg = setup.path.segments()[j];
-  const Trajectory& r = setup.conflict->responder;
-  return {{seg.start + (s - seg.s0) * seg.direction, seg.heading, r.length, r.width},
-          setup.segment_axes[j]};
+  return frame_on(setup, s, setup.path.segment_index(s));
 }
 
 RolloutOutcome resolve_outcome(const RolloutSetup& setup, const ResponderMotion& motion, int hit,
