@@ -126,10 +126,18 @@ std::size_t last_out_of_reach(const Path& path, std::size_t j, const Vec2& p, do
   return last > j_end ? j_end : last - 1;  // `last` itself may reach
 }
 
+// The arclength span [a, b] of the segments within reach of a box (those the exact distance
+// test keeps); empty while a > b.
+struct Span {
+  double a = kInf, b = -kInf;
+};
+
 // Appends sample k's merged intervals to `out` (which may hold earlier samples' intervals).
-// `memo`, when given, has one entry per path segment and is reused across samples.
+// `memo`, when given, has one entry per path segment and is reused across samples; `core`,
+// when given, receives the span of the segments that passed the distance test.
 void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo, double s_hi,
-                              std::vector<Interval>& out, std::vector<SegmentMemo>* memo = nullptr) {
+                              std::vector<Interval>& out, std::vector<SegmentMemo>* memo = nullptr,
+                              Span* core = nullptr) {
   const std::size_t first = out.size();
   const OrientedBox& ib = setup.initiator_boxes[k];
   const Trajectory& r = setup.conflict->responder;
@@ -143,6 +151,10 @@ void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s
                             std::min(seg.s1, s_hi + kMargin)) >= reach) {
       j = last_out_of_reach(setup.path, j, ib.center, reach, j_end);
       continue;
+    }
+    if (core) {
+      core->a = std::min(core->a, seg.s0);
+      core->b = std::max(core->b, seg.s1);
     }
     double lo = 0, hi = 0;
     bool ok = false;
@@ -262,10 +274,35 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
   t.bounds = bounds;
   t.begin.assign(samples + 1, 0);
   std::vector<SegmentMemo> memo(setup.path.segments().size());
+  // A box that repeats (a stopped initiator) has the same segments within reach at every
+  // sample: once their whole span lies inside a sample's arclength range, the clamping to
+  // that range changes none of their distances, and no other segment can pass, so the
+  // sample's intervals are those of the whole path, computed once per repeated box.
+  std::optional<std::size_t> repeated;  // sample whose box `whole` was computed for
+  std::vector<Interval> whole;
+  Span span;
+  const auto same_box = [&](std::size_t a, std::size_t b) {
+    const OrientedBox& x = setup.initiator_boxes[a];
+    const OrientedBox& y = setup.initiator_boxes[b];
+    return same_bits(x.center.x(), y.center.x()) && same_bits(x.center.y(), y.center.y()) &&
+           same_bits(x.heading, y.heading);
+  };
   for (std::size_t k = 0; k < samples; ++k) {
     t.begin[k] = t.intervals.size();
-    append_blocked_intervals(setup, k, bounds.lo(setup, k), bounds.hi(setup, k), t.intervals,
-                             &memo);
+    const double lo = bounds.lo(setup, k), hi = bounds.hi(setup, k);
+    if (k > 0 && same_box(k, k - 1)) {
+      if (!repeated || !same_box(*repeated, k)) {
+        whole.clear();
+        span = Span{};
+        append_blocked_intervals(setup, k, -kInf, kInf, whole, &memo, &span);
+        repeated = k;
+      }
+      if (lo - kMargin <= span.a && span.b <= hi + kMargin) {
+        t.intervals.insert(t.intervals.end(), whole.begin(), whole.end());
+        continue;
+      }
+    }
+    append_blocked_intervals(setup, k, lo, hi, t.intervals, &memo);
   }
   t.begin[samples] = t.intervals.size();
   // low[k]: no interval of sample k starts below it (+∞: none).
