@@ -293,7 +293,9 @@ std::optional<std::string_view> Row::optional_text(std::size_t column) const {
 }
 
 double Row::number(std::size_t column) const {
-  ParsedNumber parsed = parse_number(text(column));
+  const std::string_view cell = text(column);
+  if (double value = 0; plain_decimal(cell, value)) return value;  // parse_number's first step
+  ParsedNumber parsed = parse_number(cell);
   if (!parsed.problem.empty()) fail(column, parsed.problem);
   return parsed.value;
 }
