@@ -1,8 +1,9 @@
 // What `fraccol score` spends per conflict, stage by stage, on the whole-command benchmark's
 // scene set (README "Speed", scripts/make_speed_scenes.py): reading the scenes, the conflict
-// analysis, and score_conflict's rollout setup, kernels and severity (ScoreTimings), for the
-// fast and the reference kernel in the same run. The RESULTS row and process start are
-// measured by scripts/speed_score.sh on the command itself.
+// analysis, score_conflict's rollout setup, kernels and severity (ScoreTimings), and the
+// conflict's RESULTS row (formatted as `fraccol score` writes it, into memory), for the fast
+// and the reference kernel in the same run. Process start, the model and the file itself are
+// what scripts/speed_score.sh finds left of the command's time.
 //
 // Run: scripts/speed_score.sh, or FRACCOL_SPEED_SCENES=DIR/scenes.csv
 // FRACCOL_SPEED_MODEL=DIR/model.yaml score_speed.
@@ -11,9 +12,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "fraccol/corpus/results_csv.h"
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/conflict_analysis.h"
 #include "fraccol/risk/scene_reader.h"
@@ -47,7 +50,8 @@ void whole_score(benchmark::State& state, risk::Kernel kernel) {
   risk::ScoreOptions options;
   options.kernel = kernel;
   options.timings = &timings;
-  std::chrono::nanoseconds parse{0}, analysis{0};
+  std::chrono::nanoseconds parse{0}, analysis{0}, output{0};
+  std::ostringstream rows;
   double conflicts = 0;
   double fc = 0;
   for (auto _ : state) {
@@ -66,6 +70,10 @@ void whole_score(benchmark::State& state, risk::Kernel kernel) {
       c.por = a.por;
       c.type = a.type;
       const risk::ConflictScore sc = risk::score_conflict(c, model(), options);
+      const auto t2 = Clock::now();
+      rows.str({});
+      sumo_bridge::write_result_row(rows, c, sc, std::nullopt);
+      output += Clock::now() - t2;
       fc += sc.pmf.fc();
       conflicts += 1;
     }
@@ -79,6 +87,7 @@ void whole_score(benchmark::State& state, risk::Kernel kernel) {
   state.counters["setup_us"] = per_conflict(timings.setup);
   state.counters["kernel_us"] = per_conflict(timings.kernel);
   state.counters["severity_us"] = per_conflict(timings.severity);
+  state.counters["output_us"] = per_conflict(output);
   state.counters["fc_sum"] = fc / static_cast<double>(state.iterations());  // keeps the work
   state.SetLabel(kernel == risk::Kernel::kFast ? "fast" : "reference");
 }
