@@ -5,7 +5,9 @@
 # Prints, median of REPETITIONS (default 5) runs alternating in one invocation, CPU time: process start
 # (`fraccol --help`), the one-point model, the 1,000-point model with the fast and with the
 # reference kernel, per conflict after start and the fast/reference ratio end to end; then
-# score_speed's per-stage split (parse, analysis, setup, kernel, severity) for both kernels.
+# score_speed's per-stage split (parse, analysis, setup, kernel, severity, output) for both
+# kernels. BASELINE=path/to/an/older/fraccol times that binary too, alternating with this one
+# in the same rounds, and checks that both write the same results.
 # Usage: scripts/speed_score.sh [BUILD_DIR]   (FRACCOL=path overrides the binary)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,25 +26,46 @@ seconds() {
   awk '{print $1 + $2}' "$work/time"
 }
 declare -A times
+# One round of the four commands of binary $1, its times appended under prefix $2.
+round() {
+  local bin=$1 p=$2
+  times[${p}start]+="$(seconds "$bin" --help) "
+  times[${p}one]+="$(seconds "$bin" score --scenes "$scenes" --model "$work/model1.yaml" --out "$work/${p}r1.csv") "
+  times[${p}fast]+="$(seconds "$bin" score --scenes "$scenes" --model "$work/model.yaml" --out "$work/${p}rf.csv") "
+  times[${p}reference]+="$(seconds "$bin" score --scenes "$scenes" --model "$work/model.yaml" --kernel reference --out "$work/${p}rr.csv") "
+}
 for ((r = 0; r < reps; ++r)); do
-  times[start]+="$(seconds "$fraccol" --help) "
-  times[one]+="$(seconds "$fraccol" score --scenes "$scenes" --model "$work/model1.yaml" --out "$work/r1.csv") "
-  times[fast]+="$(seconds "$fraccol" score --scenes "$scenes" --model "$work/model.yaml" --out "$work/rf.csv") "
-  times[reference]+="$(seconds "$fraccol" score --scenes "$scenes" --model "$work/model.yaml" --kernel reference --out "$work/rr.csv") "
+  if [ -n "${BASELINE:-}" ]; then round "$BASELINE" old; fi
+  round "$fraccol" ""
 done
 cmp -s "$work/rf.csv" "$work/rr.csv" || { echo "fast and reference results differ" >&2; exit 1; }
-python3 - "${times[start]}" "${times[one]}" "${times[fast]}" "${times[reference]}" "$work/cmd.json" <<'PY'
+if [ -n "${BASELINE:-}" ]; then
+  for f in r1 rf rr; do
+    cmp -s "$work/$f.csv" "$work/old$f.csv" || { echo "baseline's $f.csv differs" >&2; exit 1; }
+  done
+fi
+python3 - "$work/cmd.json" "${times[start]}" "${times[one]}" "${times[fast]}" \
+  "${times[reference]}" ${BASELINE:+"${times[oldstart]}" "${times[oldone]}" "${times[oldfast]}" "${times[oldreference]}"} <<'PY'
 import json, statistics, sys
-start, one, fast, ref = (statistics.median(map(float, a.split())) for a in sys.argv[1:5])
+med = [statistics.median(map(float, a.split())) for a in sys.argv[2:]]
+start, one, fast, ref = med[:4]
+old = med[4:]
 n = 200
-print(f"200 scenes, median of {len(sys.argv[1].split())}, one core:")
-print(f"  fraccol --help (process start)   {start:7.3f} s")
-for name, t in (("one-point model", one), ("1,000-point model, fast", fast),
-                ("1,000-point model, reference", ref)):
-    print(f"  {name:32s} {t:7.3f} s   {1e3 * (t - start) / n:7.3f} ms per conflict after start")
-print(f"  fast/reference end to end: {ref / fast:.1f}x whole command, "
-      f"{(ref - start) / (fast - start):.1f}x after start")
-json.dump({"start": start, "fast": fast, "reference": ref}, open(sys.argv[5], "w"))
+print(f"200 scenes, median of {len(sys.argv[2].split())}, one core, CPU time"
+      + (" (baseline | this build)" if old else "") + ":")
+names = ("fraccol --help (process start)", "one-point model", "1,000-point model, fast",
+         "1,000-point model, reference")
+for i, (name, t) in enumerate(zip(names, (start, one, fast, ref))):
+    line = f"  {name:32s} " + (f"{old[i]:7.3f} s | " if old else "") + f"{t:7.3f} s"
+    if i:
+        line += "   ms per conflict after start: " + (
+            f"{1e3 * (old[i] - old[0]) / n:7.3f} | " if old else "") + f"{1e3 * (t - start) / n:7.3f}"
+    print(line)
+ratios = [("baseline", (old[0], old[2], old[3]))] if old else []
+for label, (s, f, r) in ratios + [("this build", (start, fast, ref))]:
+    print(f"  fast/reference end to end, {label}: {r / f:.1f}x whole command, "
+          f"{(r - s) / (f - s):.1f}x after start")
+json.dump({"start": start, "fast": fast, "reference": ref}, open(sys.argv[1], "w"))
 PY
 if [ -x "$build/test/score_speed" ]; then
   FRACCOL_SPEED_SCENES=$scenes FRACCOL_SPEED_MODEL=$work/model.yaml taskset -c 0 \
@@ -53,9 +76,9 @@ import json, sys
 runs = [r for r in json.load(open(sys.argv[1]))["benchmarks"] if r.get("aggregate_name") == "median"]
 cmd = json.load(open(sys.argv[2]))
 print("per conflict, in-process (score_speed, median); rest = command after start − these"
-      " (results rows, model, file I/O):")
+      " (model, file I/O):")
 for r in runs:
-    stages = ("parse_us", "analysis_us", "setup_us", "kernel_us", "severity_us")
+    stages = ("parse_us", "analysis_us", "setup_us", "kernel_us", "severity_us", "output_us")
     total = sum(r[s] for s in stages)
     rest = 1e6 * (cmd[r["label"]] - cmd["start"]) / 200 - total
     print(f"  {r['label']:9s} " + "  ".join(f"{s[:-3]} {r[s]:7.1f}" for s in stages) +
