@@ -54,6 +54,36 @@ TEST(RolloutKernel, FastAndReferenceAgreeOnEveryRollout) {
   EXPECT_LT(collisions, total * 9 / 10);
 }
 
+// A stopped initiator repeats its box, which the fast kernel's table computes once; the
+// responder's log rounded to 1e-9 m (as a CSV export writes it) breaks a straight path into
+// hundreds of segments, which the table's broad phase skips. Half the initiators stand for
+// their whole log, half stop halfway.
+TEST(RolloutKernel, FastAndReferenceAgreeBesideAStoppedInitiator) {
+  std::mt19937_64 rng(14);
+  int collisions = 0, total = 0;
+  for (int scene = 0; scene < 200; ++scene) {
+    ConflictCase c = test::random_scene(rng);
+    std::vector<AgentState>& initiator = c.initiator.samples;
+    const std::size_t from = scene % 2 ? 0 : initiator.size() / 2;
+    const AgentState stop = initiator[initiator.size() / 2];
+    for (std::size_t k = from; k < initiator.size(); ++k) {
+      initiator[k] = {initiator[k].t, stop.x, stop.y, stop.heading, 0.0};
+    }
+    for (AgentState& r : c.responder.samples) {
+      r.x = std::round(r.x * 1e9) / 1e9;
+      r.y = std::round(r.y * 1e9) / 1e9;
+    }
+    const RolloutSetup setup = make_rollout_setup(c, RolloutOptions{});
+    const std::vector<ResponderMotion> motions = motion_grid(setup, c.por);
+    const std::vector<int> fast = first_hits_fast(setup, motions);
+    ASSERT_EQ(fast, first_hits_reference(setup, motions)) << "scene " << scene;
+    for (int hit : fast) collisions += hit >= 0;
+    total += static_cast<int>(motions.size());
+  }
+  EXPECT_GT(collisions, total / 10);
+  EXPECT_LT(collisions, total * 9 / 10);
+}
+
 TEST(RolloutKernel, OneFastKernelServesEveryCallOfAConflict) {
   // Built for the reach of all motions, then asked for subsets (as score_conflict asks for
   // the baselines, then the grid), and for motions reaching farther (it rebuilds).
