@@ -136,6 +136,7 @@ struct ContactInstant {
   double initiator_speed;
   double initiator_yaw_rate;
   double s_logged;
+  std::size_t segment;  ///< a responder segment near the contact, for segment_near
 };
 
 // First contact in (times[k−1], times[k]], given g(times[k−1]) ≥ 0 > g(times[k]): regula
@@ -146,8 +147,12 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
                              std::size_t k) {
   if (k == 0) {
     const double t = setup.times[0];
-    return {t, {setup.initiator_boxes[0], setup.initiator_axes[0]}, setup.initiator_speeds[0],
-            setup.conflict->initiator.yaw_rate_at(t), setup.s_logged[0]};
+    return {t,
+            {setup.initiator_boxes[0], setup.initiator_axes[0]},
+            setup.initiator_speeds[0],
+            setup.conflict->initiator.yaw_rate_at(t),
+            setup.s_logged[0],
+            setup.path.segments().size()};  // none
   }
   constexpr double kPenetrationTolerance = 1e-4;  // [m]
   const SampleInterval interval(setup, k);
@@ -172,8 +177,8 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
       side = 1;
     }
   }
-  return {hi, interval.initiator(hi), interval.initiator_speed(hi), interval.initiator_yaw_rate(),
-          interval.s_logged(hi)};
+  return {hi,        interval.initiator(hi), interval.initiator_speed(hi),
+          interval.initiator_yaw_rate(), interval.s_logged(hi), segment};
 }
 
 }  // namespace
@@ -238,7 +243,8 @@ RolloutOutcome resolve_outcome(const RolloutSetup& setup, const ResponderMotion&
   // Sample 0 (the PoR) has no earlier clear instant to refine against.
   const ContactInstant c = first_contact(setup, motion, static_cast<std::size_t>(hit));
   const double s = motion_s(motion, c.t, c.s_logged);
-  const FramedBox responder = responder_frame(setup, s);
+  std::size_t segment = c.segment;
+  const FramedBox responder = frame_on(setup, s, segment_near(setup.path, s, segment));
   const double v = motion_v(motion, c.t, setup.logged);
 
   const CollidingAgent a{setup.conflict->initiator.type, c.initiator.box,
