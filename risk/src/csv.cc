@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
@@ -24,6 +25,14 @@ std::string known_columns(std::span<const Column> columns) {
   return join(columns, [](const Column& c) {
     return std::string(c.name) + (c.required ? "" : " (optional)");
   });
+}
+
+// The bytes of `word` equal to `c`, as their high bits: exact, since no lane carries into
+// the next (each adds at most 0x7F + 0x7F).
+std::uint64_t bytes_equal(std::uint64_t word, char c) {
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+  const std::uint64_t x = word ^ (0x0101010101010101ULL * static_cast<unsigned char>(c));
+  return ~(((x & kLow7) + kLow7) | x | kLow7);
 }
 
 std::vector<std::string_view> column_names(std::span<const Column> columns) {
@@ -69,28 +78,45 @@ bool Reader::next(Record& record) {
     if (!read_physical_line()) return false;
   } while (text_.empty());
   record.line = line_;
-  if (text_.find('"') != std::string_view::npos) {
-    split_quoted(record);
-    return true;
-  }
-  // No quotes: the cells are the runs between commas, viewed where they are.
+  // Without quotes the cells are the runs between commas, viewed where they are; a line with
+  // a quote anywhere is split by split_quoted (whose count check and message are the same,
+  // so a record of too many cells fails alike whichever path sees it first).
   record.cells.clear();
-  const char* cell = text_.data();
-  const char* const end = cell + text_.size();
-  for (const char* c = cell;; ++c) {
-    if (c == end) {
-      record.cells.emplace_back(cell, static_cast<std::size_t>(c - cell));
-      return true;
-    }
-    if (*c != ',') continue;
-    record.cells.emplace_back(cell, static_cast<std::size_t>(c - cell));
+  const char* const line = text_.data();
+  const std::size_t size = text_.size();
+  std::size_t cell = 0;  // where the current cell starts
+  const auto comma_at = [&](std::size_t i) {
+    record.cells.emplace_back(line + cell, i - cell);
     if (record.cells.size() == kMaxCells) {
       throw InputError(file_, line_, "",
                        "cell " + std::to_string(kMaxCells) + ": more than " +
                            std::to_string(kMaxCells) + " cells in one record");
     }
-    cell = c + 1;
+    cell = i + 1;
+  };
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= size; i += 8) {  // eight bytes at a time
+      std::uint64_t word;
+      std::memcpy(&word, line + i, 8);
+      if (bytes_equal(word, '"') != 0) {
+        split_quoted(record);
+        return true;
+      }
+      for (std::uint64_t commas = bytes_equal(word, ','); commas != 0; commas &= commas - 1) {
+        comma_at(i + static_cast<std::size_t>(std::countr_zero(commas)) / 8);
+      }
+    }
   }
+  for (; i < size; ++i) {
+    if (line[i] == '"') {
+      split_quoted(record);
+      return true;
+    }
+    if (line[i] == ',') comma_at(i);
+  }
+  record.cells.emplace_back(line + cell, size - cell);
+  return true;
 }
 
 void Reader::split_quoted(Record& record) {
