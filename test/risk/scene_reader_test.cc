@@ -231,6 +231,29 @@ TEST(SceneReader, ReadsQuotedCellsCrlfBomAndBlankLines) {
   EXPECT_EQ(scenes[1].agents[1].samples[0].heading, 3.14);
 }
 
+// The reader splits eight bytes at a time: commas and quotes must be found at every offset
+// within a word and in the line's tail, whether the ids are plain or quoted.
+TEST(SceneReader, SplitsCellsWhereverTheirCommasAndQuotesFall) {
+  for (std::size_t n = 1; n <= 20; ++n) {
+    for (const bool quoted : {false, true}) {
+      const std::string id(n, 'q');
+      const std::string cell = quoted ? "\"" + id + "\"" : id;
+      const std::string agent(21 - n, 'b');
+      const std::string width = n > 1 ? "2." + std::string(n - 1, '0') : "2";  // 2 as n bytes
+      const std::string text = std::string(kHeader) + "\n" + cell +
+                               ",a,passenger,0,1.5,0,0,1,4,2\n" + cell + "," + agent +
+                               ",passenger,0,-2.25,0,0,1,4," + width + "\n";
+      const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
+      ASSERT_EQ(scenes.size(), 1u) << n;
+      EXPECT_EQ(scenes[0].id, id) << n << quoted;
+      EXPECT_EQ(scenes[0].agents[0].samples[0].x, 1.5) << n << quoted;
+      EXPECT_EQ(scenes[0].agents[1].id, agent) << n << quoted;
+      EXPECT_EQ(scenes[0].agents[1].samples[0].x, -2.25) << n << quoted;
+      EXPECT_EQ(scenes[0].agents[1].width, 2.0) << n << quoted;
+    }
+  }
+}
+
 TEST(SceneReader, CountsPhysicalLinesInsideQuotedLineBreaks) {
   // The quoted agent id spans lines 2-3, so the bad row after it is on line 5.
   expect_scene_error(kHeader,
