@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <system_error>
 #include <utility>
 
@@ -22,6 +25,14 @@ std::string known_columns(std::span<const Column> columns) {
   return join(columns, [](const Column& c) {
     return std::string(c.name) + (c.required ? "" : " (optional)");
   });
+}
+
+// The bytes of `word` equal to `c`, as their high bits: exact, since no lane carries into
+// the next (each adds at most 0x7F + 0x7F).
+std::uint64_t bytes_equal(std::uint64_t word, char c) {
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+  const std::uint64_t x = word ^ (0x0101010101010101ULL * static_cast<unsigned char>(c));
+  return ~(((x & kLow7) + kLow7) | x | kLow7);
 }
 
 std::vector<std::string_view> column_names(std::span<const Column> columns) {
@@ -42,44 +53,84 @@ std::ifstream open_input(const std::filesystem::path& file, const std::string& n
 
 Reader::Reader(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
 
-bool Reader::read_physical_line(std::string& out) {
-  // std::getline with a bound: a file without line ends (a binary file, /dev/zero) is an
-  // error after kMaxLineBytes, not a string that grows until memory runs out.
-  out.clear();
-  std::streambuf& buf = *in_.rdbuf();
-  int c = buf.sbumpc();
-  if (c == std::char_traits<char>::eof()) return false;
+bool Reader::read_physical_line() {
+  // istream::getline with a bound: a file without line ends (a binary file, /dev/zero) is an
+  // error after kMaxLineBytes, not a string that grows until memory runs out. It stores at
+  // most kMaxLineBytes characters and fails when the line goes on past them.
+  if (!buffer_) buffer_ = std::make_unique_for_overwrite<char[]>(kMaxLineBytes + 1);
+  in_.getline(buffer_.get(), static_cast<std::streamsize>(kMaxLineBytes + 1));
+  const auto got = static_cast<std::size_t>(in_.gcount());
+  if (got == 0) return false;  // end of input (an empty line still extracts its line end)
   ++line_;
-  for (; c != std::char_traits<char>::eof() && c != '\n'; c = buf.sbumpc()) {
-    if (out.size() == kMaxLineBytes) {
-      throw InputError(file_, line_, "",
-                       "line longer than " + std::to_string(kMaxLineBytes) +
-                           " bytes (is this a CSV file?)");
-    }
-    out.push_back(static_cast<char>(c));
+  if (in_.fail()) {
+    throw InputError(file_, line_, "",
+                     "line longer than " + std::to_string(kMaxLineBytes) +
+                         " bytes (is this a CSV file?)");
   }
-  if (!out.empty() && out.back() == '\r') out.pop_back();
-  if (line_ == 1 && out.starts_with(kUtf8Bom)) out.erase(0, kUtf8Bom.size());
+  text_ = std::string_view(buffer_.get(), in_.eof() ? got : got - 1);  // without its '\n'
+  if (text_.ends_with('\r')) text_.remove_suffix(1);
+  if (line_ == 1 && text_.starts_with(kUtf8Bom)) text_.remove_prefix(kUtf8Bom.size());
   return true;
 }
 
-std::optional<Record> Reader::next() {
-  std::string& text = line_buffer_;  // reused: most lines fit the capacity of the last one
+bool Reader::next(Record& record) {
   do {
-    if (!read_physical_line(text)) return std::nullopt;
-  } while (text.empty());
-
-  Record record;
+    if (!read_physical_line()) return false;
+  } while (text_.empty());
   record.line = line_;
-  record.cells.reserve(cells_per_record_);
+  // Without quotes the cells are the runs between commas, viewed where they are; a line with
+  // a quote anywhere is split by split_quoted (whose count check and message are the same,
+  // so a record of too many cells fails alike whichever path sees it first).
+  record.cells.clear();
+  const char* const line = text_.data();
+  const std::size_t size = text_.size();
+  std::size_t cell = 0;  // where the current cell starts
+  const auto comma_at = [&](std::size_t i) {
+    record.cells.emplace_back(line + cell, i - cell);
+    if (record.cells.size() == kMaxCells) {
+      throw InputError(file_, line_, "",
+                       "cell " + std::to_string(kMaxCells) + ": more than " +
+                           std::to_string(kMaxCells) + " cells in one record");
+    }
+    cell = i + 1;
+  };
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= size; i += 8) {  // eight bytes at a time
+      std::uint64_t word;
+      std::memcpy(&word, line + i, 8);
+      if (bytes_equal(word, '"') != 0) {
+        split_quoted(record);
+        return true;
+      }
+      for (std::uint64_t commas = bytes_equal(word, ','); commas != 0; commas &= commas - 1) {
+        comma_at(i + static_cast<std::size_t>(std::countr_zero(commas)) / 8);
+      }
+    }
+  }
+  for (; i < size; ++i) {
+    if (line[i] == '"') {
+      split_quoted(record);
+      return true;
+    }
+    if (line[i] == ',') comma_at(i);
+  }
+  record.cells.emplace_back(line + cell, size - cell);
+  return true;
+}
+
+void Reader::split_quoted(Record& record) {
+  std::vector<std::string>& cells = record.unquoted;
+  cells.clear();
   std::string cell;
   bool in_quotes = false;
   bool after_quote = false;  // the current cell was quoted and its closing quote seen
   const auto fail = [&](const std::string& message) {
     throw InputError(file_, line_, "",
-                     "cell " + std::to_string(record.cells.size() + 1) + ": " + message);
+                     "cell " + std::to_string(cells.size() + 1) + ": " + message);
   };
   for (;;) {
+    const std::string_view text = text_;
     for (std::size_t i = 0; i < text.size(); ++i) {
       const char c = text[i];
       if (in_quotes) {
@@ -93,10 +144,10 @@ std::optional<Record> Reader::next() {
           after_quote = true;
         }
       } else if (c == ',') {
-        if (record.cells.size() + 1 == kMaxCells) {
+        if (cells.size() + 1 == kMaxCells) {
           fail("more than " + std::to_string(kMaxCells) + " cells in one record");
         }
-        record.cells.push_back(std::move(cell));
+        cells.push_back(std::move(cell));
         cell.clear();
         after_quote = false;
       } else if (after_quote) {
@@ -114,27 +165,26 @@ std::optional<Record> Reader::next() {
     }
     if (!in_quotes) break;
     // RFC 4180: a quoted field may span lines; the line end is part of the value.
-    if (!read_physical_line(text)) {
+    if (!read_physical_line()) {
       throw InputError(file_, record.line, "",
-                       "quoted cell " + std::to_string(record.cells.size() + 1) +
+                       "quoted cell " + std::to_string(cells.size() + 1) +
                            " has no closing quote before the end of the file");
     }
     if (cell.size() > kMaxLineBytes) {
       throw InputError(file_, record.line, "",
-                       "quoted cell " + std::to_string(record.cells.size() + 1) +
+                       "quoted cell " + std::to_string(cells.size() + 1) +
                            " is longer than " + std::to_string(kMaxLineBytes) + " bytes");
     }
     cell += '\n';
   }
-  record.cells.push_back(std::move(cell));
-  cells_per_record_ = record.cells.size();
-  return record;
+  cells.push_back(std::move(cell));
+  record.cells.assign(cells.begin(), cells.end());
 }
 
 Header::Header(const Record& header, std::span<const Column> columns, std::string file)
     : columns_(columns.begin(), columns.end()),
       cell_of_(columns.size(), -1),
-      cells_(header.cells),
+      cells_(header.cells.begin(), header.cells.end()),
       file_(std::move(file)),
       line_(header.line) {
   for (std::size_t i = 0; i < cells_.size(); ++i) {
@@ -164,14 +214,57 @@ Header::Header(const Record& header, std::span<const Column> columns, std::strin
 
 Header read_header(Reader& reader, std::span<const Column> columns,
                    std::string_view empty_message) {
-  const std::optional<Record> header = reader.next();
-  if (!header) throw InputError(reader.file(), 0, "", std::string(empty_message));
-  return Header(*header, columns, reader.file());
+  Record header;
+  if (!reader.next(header)) throw InputError(reader.file(), 0, "", std::string(empty_message));
+  return Header(header, columns, reader.file());
 }
+
+namespace {
+
+// The plain decimals that most cells hold, -?d+(.d+)?, read exactly when their digits form
+// an integer m ≤ 2^53 and there are at most 22 fraction digits f: m and 10^f are exact
+// doubles, so the one division m / 10^f is correctly rounded, which is what from_chars
+// returns. Anything else returns false for from_chars.
+bool plain_decimal(std::string_view cell, double& value) {
+  static constexpr std::array<double, 23> kPow10 = {
+      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = cell.data();
+  const char* const end = p + cell.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  const char* const first = p;
+  std::uint64_t m = 0;
+  const auto digits = [&] {
+    for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+      m = 10 * m + static_cast<std::uint64_t>(*p - '0');
+    }
+  };
+  digits();
+  if (p == first) return false;
+  std::size_t fraction = 0;
+  if (p != end) {
+    if (*p != '.') return false;
+    const char* const point = p++;
+    digits();
+    fraction = static_cast<std::size_t>(p - point - 1);
+    if (p != end || fraction == 0) return false;
+  }
+  // At most 19 digits cannot overflow m; more (or m > 2^53) go to from_chars.
+  if (p - first - (fraction > 0) > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) {
+    return false;
+  }
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+}  // namespace
 
 ParsedNumber parse_number(std::string_view cell) {
   if (cell.empty()) return {0, "value is empty; a number is required"};
   double value = 0;
+  if (plain_decimal(cell, value)) return {value, ""};
   const char* end = cell.data() + cell.size();
   const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
   if (ec == std::errc::result_out_of_range) {
@@ -226,7 +319,9 @@ std::optional<std::string_view> Row::optional_text(std::size_t column) const {
 }
 
 double Row::number(std::size_t column) const {
-  ParsedNumber parsed = parse_number(text(column));
+  const std::string_view cell = text(column);
+  if (double value = 0; plain_decimal(cell, value)) return value;  // parse_number's first step
+  ParsedNumber parsed = parse_number(cell);
   if (!parsed.problem.empty()) fail(column, parsed.problem);
   return parsed.value;
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,10 +27,12 @@ std::ifstream open_input(const std::filesystem::path& file, const std::string& n
 inline constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 inline constexpr std::size_t kMaxCells = 256;
 
-/// One logical CSV record.
+/// One logical CSV record. Its cells view the reader's line buffer, or `unquoted` for a
+/// record with quotes: they are valid until the reader's next call.
 struct Record {
-  std::vector<std::string> cells;
+  std::vector<std::string_view> cells;
   std::size_t line = 0;  ///< 1-based physical line the record starts on
+  std::vector<std::string> unquoted;  ///< the cells of a record with quotes, unescaped
 };
 
 /// Pulls records one at a time from a stream it does not own.
@@ -37,19 +40,23 @@ class Reader {
  public:
   /// `file` names the stream in error messages.
   Reader(std::istream& in, std::string file);
-  /// The next non-blank record, or nullopt at end of input; throws InputError on broken
-  /// quoting (a stray quote in an unquoted cell, text after a closing quote, no closing quote).
-  std::optional<Record> next();
+  /// The next non-blank record into `record` (reusing its storage: no allocation per
+  /// record), false at end of input; throws InputError on broken quoting (a stray quote in
+  /// an unquoted cell, text after a closing quote, no closing quote).
+  bool next(Record& record);
   const std::string& file() const { return file_; }
 
  private:
-  bool read_physical_line(std::string& out);
+  /// The next physical line without its line end, into text_; false at end of input.
+  bool read_physical_line();
+  /// Splits a line with quotes (the general RFC 4180 path; may read further lines).
+  void split_quoted(Record& record);
 
   std::istream& in_;
   std::string file_;
-  std::size_t line_ = 0;  ///< physical lines consumed so far
-  std::string line_buffer_;            ///< the physical line being split
-  std::size_t cells_per_record_ = 0;  ///< of the previous record, to reserve
+  std::size_t line_ = 0;                ///< physical lines consumed so far
+  std::unique_ptr<char[]> buffer_;      ///< kMaxLineBytes + 1 bytes: one physical line
+  std::string_view text_;               ///< the physical line being split, in buffer_
 };
 
 /// A column a reader knows; a reader lists its columns once and refers to them by index.
