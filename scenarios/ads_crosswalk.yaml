@@ -34,4 +34,3 @@ initiators:
     route: [s_in, n_out]
     depart: 8.0
     depart_pos: "177"
-    trigger: {ads_within: 40.0}

@@ -56,14 +56,19 @@
 #       depart, depart_lane, depart_pos, depart_speed: as for the ADS (a person's depart_pos
 #                           is metres along its first edge, or base)
 #       ignore_rules: bool  default false; ignore right of way and signals from the start
-#       trigger:            required, exactly one of
+#                           (a vehicle only: a person keeps to its vType's junction model,
+#                           e.g. jmIgnoreFoeProb, jmDriveAfterRedTime)
+#       trigger:            starts the action; required with an action, refused for a person
+#                           without one (it walks from `depart`); exactly one of
 #         time: s           at this simulation time (≥ 0, before `end`)
 #         ads_within: m     when the ADS comes within this distance (> 0)
 #       action:             required for a vehicle (a person: none, or a speed), one of
 #         brake: a          decelerate at a m/s² (> 0) to a stop
-#         lane_change: n    change by n lanes (+1 left, -1 right), with
-#         duration: s       optional, > 0; default 2
-#         speed: v          hold v m/s (≥ 0), ignoring right of way
+#         lane_change: n    change by n lanes (+1 left, -1 right), a lateral motion of
+#         duration: s       s seconds (optional, > 0; default 2; SUMO's continuous lane
+#                           change, --lanechange.duration, is turned on when not given)
+#         speed: v          hold v m/s (≥ 0), ignoring right of way (a person: walk at up
+#                           to v m/s)
 #
 # Networks (networks/): signalised, tjunction, arterial, highway; their edge ids are those of
 # the .edg.xml beside each .net.xml. Here (signalised): <arm>_in toward the centre, <arm>_out

@@ -279,6 +279,19 @@ const ErrorCase kErrorCases[] = {
      lines({kNetwork, kAds, "initiators:", "  - id: walker", "    person: true",
             "    route: [a_in]", "    trigger: {time: 1}", "    action: {brake: 2}"}),
      8, "initiators[0].action.brake", "a person can only be given a speed"},
+    // a person's keys do what they say or are refused
+    {"PersonIgnoresRules",
+     lines({kNetwork, kAds, "initiators:", "  - id: walker", "    person: true",
+            "    route: [a_in]", "    ignore_rules: true"}),
+     7, "initiators[0].ignore_rules", "a person keeps to the rules of its vtype"},
+    {"PersonTriggerWithoutAction",
+     lines({kNetwork, kAds, "initiators:", "  - id: walker", "    person: true",
+            "    route: [a_in]", "    trigger: {time: 1}"}),
+     7, "initiators[0].trigger", "a person's trigger starts its action and it has none"},
+    {"PersonSpeedWithoutTrigger",
+     lines({kNetwork, kAds, "initiators:", "  - id: walker", "    person: true",
+            "    route: [a_in]", "    action: {speed: 2}"}),
+     4, "initiators[0].trigger", "missing 'trigger'"},
     {"EmptyRoute", lines({kNetwork, "ads: {route: []}"}), 2, "ads.route",
      "a route needs at least one edge"},
     // files, relative to the scenario's directory
@@ -512,7 +525,7 @@ TEST(Scenario, OmittedKeysTakeTheirDefaults) {
       dir.write("quiet_morning.yaml",
                 lines({kNetwork, kAds, "initiators:", "  - id: lead", "    route: [a_in]",
                        "    trigger: {time: 1}", "    action: {lane_change: 1}", "  - id: walker",
-                       "    person: true", "    route: [a_in]", "    trigger: {time: 2}"}));
+                       "    person: true", "    route: [a_in]"}));
   const Scenario s = load_scenario(file);
   EXPECT_EQ(s.name, "quiet_morning");
   EXPECT_EQ(s.release, "");
@@ -538,6 +551,7 @@ TEST(Scenario, OmittedKeysTakeTheirDefaults) {
   EXPECT_EQ(s.initiators[1].vtype, "DEFAULT_PEDTYPE");
   EXPECT_FALSE(s.initiators[1].action.brake || s.initiators[1].action.lane_change ||
                s.initiators[1].action.speed);
+  EXPECT_FALSE(s.initiators[1].trigger.time || s.initiators[1].trigger.ads_within);
 }
 
 TEST(Scenario, ReleaseNamesTheRunAfterScenarioReleaseAndSeed) {

@@ -215,11 +215,28 @@ ScriptedInitiator read_initiator(const Reader& reader, const Field& field, const
   const Field* route_field = find(entries, "route");
   if (!route_field) reader.missing(field, "route", "the edges it drives or walks");
   s.route = route(reader, *route_field, net);
-  if (const Field* f = find(entries, "ignore_rules")) s.ignore_rules = reader.boolean(*f);
+  if (const Field* f = find(entries, "ignore_rules")) {
+    // SUMO's person API has no right-of-way switch: a person's regard for signals and
+    // priority is its vType's junction model.
+    if (s.person) {
+      reader.fail(*f, "a person keeps to the rules of its vtype: give it a vType with "
+                      "jmIgnoreFoeProb and jmDriveAfterRedTime (scenarios/vtypes.add.xml, "
+                      "reckless_ped) instead");
+    }
+    s.ignore_rules = reader.boolean(*f);
+  }
   const Field* trigger = find(entries, "trigger");
-  if (!trigger) reader.missing(field, "trigger", "{time: t} or {ads_within: d}");
-  s.trigger = read_trigger(reader, *trigger, end);
   const Field* action = find(entries, "action");
+  // A vehicle's trigger starts its action; a person walks from its depart time, and a trigger
+  // can only start its action (a speed), so a person without one has no use for it.
+  if (s.person && trigger && !action) {
+    reader.fail(*trigger, "a person's trigger starts its action and it has none: give "
+                          "action {speed: v} or drop the trigger (it walks from 'depart')");
+  }
+  if (!trigger && (!s.person || action)) {
+    reader.missing(field, "trigger", "{time: t} or {ads_within: d}");
+  }
+  if (trigger) s.trigger = read_trigger(reader, *trigger, end);
   if (action) {
     s.action = read_action(reader, *action, s.person);
   } else if (!s.person) {

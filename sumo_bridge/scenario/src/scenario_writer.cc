@@ -81,10 +81,12 @@ void initiator(YAML::Emitter& out, const ScriptedInitiator& s) {
   if (s.person) out << YAML::Key << "person" << YAML::Value << true;
   key_texts(out, "route", s.route);
   if (s.ignore_rules) out << YAML::Key << "ignore_rules" << YAML::Value << true;
-  out << YAML::Key << "trigger" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  if (s.trigger.time) key_number(out, "time", *s.trigger.time);
-  if (s.trigger.ads_within) key_number(out, "ads_within", *s.trigger.ads_within);
-  out << YAML::EndMap;
+  if (s.trigger.time || s.trigger.ads_within) {  // a person without an action has none
+    out << YAML::Key << "trigger" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (s.trigger.time) key_number(out, "time", *s.trigger.time);
+    if (s.trigger.ads_within) key_number(out, "ads_within", *s.trigger.ads_within);
+    out << YAML::EndMap;
+  }
   const Action& a = s.action;
   if (a.brake || a.lane_change || a.speed) {
     out << YAML::Key << "action" << YAML::Value << YAML::Flow << YAML::BeginMap;

@@ -32,6 +32,29 @@ std::string add_route(const std::string& vehicle, const std::vector<std::string>
   return route_id;
 }
 
+// The lateral speed [m/s] that moves `vehicle` by `lanes` lanes of its edge in `duration`
+// seconds: the distance between the lane centres over the duration. SUMO's continuous lane
+// change (--lanechange.duration > 0, which sumo_command turns on for a scenario's lane changes)
+// moves a vehicle whose maxSpeedLat is set at that speed, one lane at a time
+// (MSAbstractLaneChangeModel::computeSpeedLat); without it every lane takes the global duration.
+double lane_change_speed(const std::string& vehicle, int lanes, double duration) {
+  const std::string lane = libsumo::Vehicle::getLaneID(vehicle);
+  const std::string edge = libsumo::Lane::getEdgeID(lane);
+  const int from = libsumo::Vehicle::getLaneIndex(vehicle);
+  const int count = libsumo::Edge::getLaneNumber(edge);
+  const int to = std::clamp(from + lanes, 0, count - 1);
+  const auto width = [&](int index) {
+    return libsumo::Lane::getWidth(edge + "_" + std::to_string(index));
+  };
+  double distance = 0;
+  for (int k = std::min(from, to); k < std::max(from, to); ++k) {
+    distance += (width(k) + width(k + 1)) / 2;
+  }
+  // SUMO rounds the steps up (ceil(distance / (speed · step))): a hair faster keeps a whole
+  // number of steps from becoming one more.
+  return distance / duration * (1 + 1e-9);
+}
+
 }  // namespace
 
 std::optional<SeenLeader> read_leader(const std::string& ego, double range) {
@@ -116,11 +139,17 @@ void ScriptedActors::insert() {
 void ScriptedActors::start_action(Actor& actor) {
   const ScriptedInitiator& s = actor.spec;
   actor.triggered = true;
-  if (s.person) return;  // a person's script is its walk; the trigger only marks the moment
+  if (s.person) {
+    // A person walks its route from its depart time; its action changes its walking speed.
+    if (s.action.speed) libsumo::Person::setSpeed(s.id, *s.action.speed);
+    return;
+  }
   if (s.action.brake) {
     libsumo::Vehicle::setSpeedMode(s.id, kSpeedModeCommanded);
   } else if (s.action.lane_change) {
     libsumo::Vehicle::setLaneChangeMode(s.id, 0);
+    const double speed = lane_change_speed(s.id, *s.action.lane_change, s.action.lane_change_duration);
+    if (speed > 0) libsumo::Vehicle::setMaxSpeedLat(s.id, speed);
     libsumo::Vehicle::changeLaneRelative(s.id, *s.action.lane_change, s.action.lane_change_duration);
   } else if (s.action.speed) {
     libsumo::Vehicle::setSpeedMode(s.id, kSpeedModeIgnoreRules);

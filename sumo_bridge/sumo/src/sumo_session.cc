@@ -1,5 +1,6 @@
 #include "fraccol/sumo/sumo_session.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,17 @@ std::vector<std::string> sumo_command(const Scenario& scenario, double end,
               (out_dir / "sumo-errors.log").string(), "--no-step-log", "true",
               "--duration-log.disable", "true", "--no-warnings", "true"});
   cmd.insert(cmd.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
+  // A scripted lane change takes its duration only in SUMO's continuous lane change, which
+  // --lanechange.duration > 0 turns on (for every vehicle; the scripted ones get their own
+  // lateral speed, sumo_actors.cc). Unless the user chose a value, the longest scripted one.
+  double longest = 0;
+  for (const ScriptedInitiator& s : scenario.initiators) {
+    if (s.action.lane_change) longest = std::max(longest, s.action.lane_change_duration);
+  }
+  if (longest > 0 && std::find(scenario.sumo_args.begin(), scenario.sumo_args.end(),
+                               "--lanechange.duration") == scenario.sumo_args.end()) {
+    cmd.insert(cmd.end(), {"--lanechange.duration", number(longest)});
+  }
   return cmd;
 }
 

@@ -29,4 +29,3 @@ initiators:
     route: [wb_2, eb_3]
     depart: 0.0
     depart_pos: "181.5"
-    trigger: {ads_within: 40.0}
