@@ -22,6 +22,7 @@ add_library(fraccol_risk
   src/behaviour_model.cc
   src/csv.cc
   src/scene_reader.cc
+  src/right_of_way.cc
   src/conflict_analysis.cc
   src/responder_motion.cc
   src/rollout.cc

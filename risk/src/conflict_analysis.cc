@@ -990,14 +990,16 @@ std::optional<int> initiator_override(const Trajectory& a, const Trajectory& b,
 }  // namespace
 
 ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
-                                  const AnalysisOverrides& overrides) {
+                                  const AnalysisOverrides& overrides, const SceneContext& context) {
   const Scene s = make_scene(a, b);
   ConflictAnalysis out;
   out.onset = s.t(s.onset);
   out.type = overrides.type ? *overrides.type : classify(s);
+  const RightOfWay row = right_of_way(out.type, context);
+  if (!overrides.type && row.type) out.type = *row.type;
   const TypeRules rules = rules_for(out.type);
   const auto given = initiator_override(a, b, overrides);
-  out.initiator = given ? *given : infer_initiator(rules.initiator, s);
+  out.initiator = given ? *given : row.initiator ? *row.initiator : infer_initiator(rules.initiator, s);
   const Trajectory& initiator = out.initiator == 0 ? a : b;
   const Trajectory& responder = out.initiator == 0 ? b : a;
   if (overrides.por) {
@@ -1008,6 +1010,8 @@ ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
     out.por = std::clamp(infer_por(rules.por, out.initiator, s), std::min(first, responder.t_end()),
                          responder.t_end());
   }
+  // The PoR cue is that of the conflict's geometry; running the red makes it a violation.
+  if (!overrides.type) out.type = with_signal_violation(out.type, out.initiator, context);
   return out;
 }
 

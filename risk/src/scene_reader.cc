@@ -216,14 +216,26 @@ enum MetaColumn : std::size_t {
   kPor,
   kConflictType,
   kGtSeverity,
+  kLinkDir1,
+  kLinkState1,
+  kCrossing1,
+  kLinkDir2,
+  kLinkState2,
+  kCrossing2,
 };
-constexpr std::array<csv::Column, 6> kMetaColumns = {{
+constexpr std::array<csv::Column, 12> kMetaColumns = {{
     {"scene_id"},
     {"initiator"},
     {"responder"},
     {"por"},
     {"conflict_type"},
     {"gt_severity"},
+    {"link_dir_1", false},
+    {"link_state_1", false},
+    {"crossing_1", false},
+    {"link_dir_2", false},
+    {"link_state_2", false},
+    {"crossing_2", false},
 }};
 static_assert(kMetaColumns[kPor].name == "por" && kMetaColumns[kGtSeverity].name == "gt_severity");
 
@@ -248,6 +260,40 @@ std::optional<std::string> optional_string(const csv::Row& row, std::size_t colu
   return std::string(*text);
 }
 
+// SUMO's link states (SUMO_Road_Networks, "link state"); right_of_way.h ranks them.
+constexpr std::string_view kLinkStates = "GgyYruoOsMmw=Z-";
+
+// One agent's road context from its three columns (link_dir_N, link_state_N, crossing_N, at
+// `first`), or nullopt when all three are empty or absent.
+std::optional<RoadContext> parse_context(const csv::Row& row, std::size_t first) {
+  const auto dir = row.optional_text(first);
+  const auto state = row.optional_text(first + 1);
+  const auto crossing = row.optional_text(first + 2);
+  if (!dir && !state && !crossing) return std::nullopt;
+  RoadContext c;
+  if (dir) {
+    if (!is_link_direction(*dir)) {
+      row.fail(first, "unknown link direction " + quote(*dir) + "; allowed: s, t, l, r, L, R");
+    }
+    c.link_dir = std::string(*dir);
+  }
+  if (state) {
+    if (state->size() != 1 || kLinkStates.find((*state)[0]) == std::string_view::npos) {
+      row.fail(first + 1, "unknown link state " + quote(*state) + "; allowed: one of " +
+                              std::string(kLinkStates) + " (SUMO's link states)");
+    }
+    c.link_state = std::string(*state);
+  }
+  if (crossing) {
+    if (*crossing != "0" && *crossing != "1") {
+      row.fail(first + 2, "expected 0 or 1 (1: a person on or stepping onto a crossing), got " +
+                              quote(*crossing));
+    }
+    c.at_crossing = *crossing == "1";
+  }
+  return c;
+}
+
 SceneMeta parse_meta_row(const csv::Row& row) {
   SceneMeta meta;
   meta.line = row.line();
@@ -262,6 +308,7 @@ SceneMeta parse_meta_row(const csv::Row& row) {
                                   did_you_mean(*name, conflict_type_names()));
     }
   }
+  meta.context = {parse_context(row, kLinkDir1), parse_context(row, kLinkDir2)};
   if (const auto name = row.optional_text(kGtSeverity)) {
     meta.gt_severity = parse_level(*name);
     if (!meta.gt_severity) {

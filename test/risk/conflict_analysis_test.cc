@@ -361,5 +361,94 @@ TEST(ConflictAnalysis, InferredPorBeforeResponderLogIsClamped) {
   EXPECT_DOUBLE_EQ(result.por, 2.5);
 }
 
+// ---------------------------------------------------------------------------------------
+// Right of way (right_of_way.h): the road context decides who initiates.
+
+RoadContext link(const std::string& dir, const std::string& state, bool at_crossing = false) {
+  return RoadContext{dir, state, at_crossing};
+}
+
+TEST(RightOfWay, RanksSumosLinkStates) {
+  for (const char* s : {"G", "M", "O"}) EXPECT_EQ(priority_rank(s), 2) << s;
+  for (const char* s : {"g", "m", "y", "o", "="}) EXPECT_EQ(priority_rank(s), 1) << s;
+  for (const char* s : {"r", "s", "u", "w"}) EXPECT_EQ(priority_rank(s), 0) << s;
+  for (const char* s : {"", "Gg", "Z", "-"}) EXPECT_FALSE(priority_rank(s)) << s;
+  EXPECT_EQ(right_of_way_violator({link("s", "G"), link("s", "r")}), 1);
+  EXPECT_EQ(right_of_way_violator({link("l", "g"), link("s", "G")}), 0);
+  EXPECT_FALSE(right_of_way_violator({link("s", "G"), link("s", "G")}));
+  EXPECT_FALSE(right_of_way_violator({link("s", "G"), std::nullopt}));
+}
+
+// The straight crossing of ClassifiesEachRecognisedScene: geometry alone makes the northbound
+// car, first into the other's path, the initiator (PoR 2.685 s).
+Case case_named(const std::string& name) {
+  for (const Case& c : recognised_cases()) {
+    if (c.name == name) return c;
+  }
+  ADD_FAILURE() << "no scene " << name;
+  return {};
+}
+
+Case crossing_case() { return case_named("straight_crossing_path"); }
+
+TEST(RightOfWay, TheAgentWithoutRightOfWayInitiatesACrossingAndOnRedItIsASignalViolation) {
+  const Case c = crossing_case();
+  ASSERT_EQ(c.type, ConflictType::kStraightCrossingPath);
+  // a = eastbound "e", b = northbound "n". The eastbound car must yield: it initiates, and
+  // the PoR is its own entry into the other's corridor less 1 s, (50 − 2.25 − 0.9) / 12 − 1.
+  const ConflictAnalysis yield = analyse_conflict(c.a, c.b, {}, {link("s", "g"), link("s", "G")});
+  EXPECT_EQ(yield.type, ConflictType::kStraightCrossingPath);
+  EXPECT_EQ(by_id(yield, c.a, c.b).id, "e");
+  EXPECT_NEAR(yield.por, (50 - 2.25 - 0.9) / 12 - 1.0, kCueTolerance);
+  const ConflictAnalysis red = analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("s", "G")});
+  EXPECT_EQ(red.type, ConflictType::kSignalViolation);
+  EXPECT_EQ(by_id(red, c.a, c.b).id, "e");
+  EXPECT_NEAR(red.por, yield.por, 1e-12);
+  // The same ranks, or one context unknown: geometry decides as without context.
+  for (const SceneContext& none : {SceneContext{link("s", "G"), link("s", "G")},
+                                   SceneContext{link("s", "r"), std::nullopt}}) {
+    const ConflictAnalysis plain = analyse_conflict(c.a, c.b, {}, none);
+    EXPECT_EQ(plain.type, ConflictType::kStraightCrossingPath);
+    EXPECT_EQ(by_id(plain, c.a, c.b).id, "n");
+  }
+  // What the caller gives wins over the right of way.
+  AnalysisOverrides given;
+  given.initiator = "n";
+  given.type = ConflictType::kStraightCrossingPath;
+  const ConflictAnalysis kept = analyse_conflict(c.a, c.b, given, {link("s", "r"), link("s", "G")});
+  EXPECT_EQ(kept.type, ConflictType::kStraightCrossingPath);
+  EXPECT_EQ(by_id(kept, c.a, c.b).id, "n");
+}
+
+TEST(RightOfWay, ARearEndAtARedLightKeepsTheLeadAsInitiator) {
+  const Case c = lead_decelerating_case();  // a = follower "f", b = lead "l"
+  const ConflictAnalysis r = analyse_conflict(c.a, c.b, {}, {link("s", "G"), link("s", "r")});
+  EXPECT_EQ(r.type, ConflictType::kRearEndLeadDecelerating);
+  EXPECT_EQ(by_id(r, c.a, c.b).id, "l");
+}
+
+TEST(RightOfWay, AVehicleNotYieldingToAPersonOnACrossingInitiatesACrosswalkConflict) {
+  const Case c = case_named("pedestrian_midblock");  // a = "car", b = "ped"
+  ASSERT_EQ(c.type, ConflictType::kPedestrianMidblock);
+  // The person on the crossing with its walk signal, the car turning right on 'g'.
+  const ConflictAnalysis turning =
+      analyse_conflict(c.a, c.b, {}, {link("r", "g"), link("", "G", true)});
+  EXPECT_EQ(turning.type, ConflictType::kPedestrianCrosswalkTurning);
+  EXPECT_EQ(by_id(turning, c.a, c.b).id, "car");
+  const ConflictAnalysis straight =
+      analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("", "G", true)});
+  EXPECT_EQ(straight.type, ConflictType::kPedestrianCrosswalkStraight);
+  EXPECT_EQ(by_id(straight, c.a, c.b).id, "car");
+  // A person stepping out against the red keeps the dart-out type and the initiator's role.
+  const ConflictAnalysis dart =
+      analyse_conflict(c.a, c.b, {}, {link("s", "G"), link("", "r", true)});
+  EXPECT_EQ(dart.type, ConflictType::kPedestrianMidblock);
+  EXPECT_EQ(by_id(dart, c.a, c.b).id, "ped");
+  // Away from a crossing the right of way does not decide a VRU conflict.
+  const ConflictAnalysis away = analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("", "G")});
+  EXPECT_EQ(away.type, ConflictType::kPedestrianMidblock);
+  EXPECT_EQ(by_id(away, c.a, c.b).id, "ped");
+}
+
 }  // namespace
 }  // namespace fraccol::risk

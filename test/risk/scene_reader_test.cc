@@ -549,6 +549,31 @@ TEST(ReadMeta, ParsesValuesAndEmptyCellsInAnyColumnOrder) {
   EXPECT_EQ(s3.gt_severity, std::optional<Level>(Level::kNone));
 }
 
+TEST(ReadMeta, ReadsEachAgentsRoadContextWhereGiven) {
+  const std::string header = std::string(kMetaHeader) +
+                             ",link_dir_1,link_state_1,crossing_1,link_dir_2,link_state_2,crossing_2";
+  const fs::path file =
+      write_file("META.csv", lines(header, {"s1,,,,,,l,g,0,,G,1", "s2,,,,,,,,,,,", "s3,,,,,,s,,,,,"}));
+  const std::map<std::string, SceneMeta> meta = read_meta(file);
+  EXPECT_EQ(meta.at("s1").context[0], std::optional<RoadContext>(RoadContext{"l", "g", false}));
+  EXPECT_EQ(meta.at("s1").context[1], std::optional<RoadContext>(RoadContext{"", "G", true}));
+  EXPECT_FALSE(meta.at("s2").context[0] || meta.at("s2").context[1]);
+  EXPECT_EQ(meta.at("s3").context[0], std::optional<RoadContext>(RoadContext{"s", "", false}));
+  EXPECT_FALSE(meta.at("s3").context[1]);
+  // Without the columns nothing is known.
+  const auto plain = read_meta(write_file("META.csv", lines(kMetaHeader, {"s1,a,b,1,cut_in,"})));
+  EXPECT_FALSE(plain.at("s1").context[0] || plain.at("s1").context[1]);
+}
+
+TEST(ReadMeta, RejectsAnUnknownLinkDirectionStateOrCrossingFlag) {
+  const std::string header = std::string(kMetaHeader) + ",link_dir_1,link_state_1,crossing_2";
+  expect_meta_error(header, {"s1,,,,,,left,G,0"}, 2, "link_dir_1",
+                    {"unknown link direction 'left'", "allowed: s, t, l, r, L, R"});
+  expect_meta_error(header, {"s1,,,,,,l,green,0"}, 2, "link_state_1",
+                    {"unknown link state 'green'", "SUMO's link states"});
+  expect_meta_error(header, {"s1,,,,,,l,G,yes"}, 2, "crossing_2", {"expected 0 or 1", "'yes'"});
+}
+
 TEST(ReadMeta, AcceptsHeaderWithoutRows) {
   EXPECT_TRUE(read_meta(write_file("META.csv", lines(kMetaHeader, {}))).empty());
 }

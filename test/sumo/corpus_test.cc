@@ -287,7 +287,7 @@ TEST(Corpus, PassesIntegrityAndForeignKeyChecks) {
   Raw raw(file);
   EXPECT_EQ(raw.scalar("PRAGMA integrity_check"), "ok");
   EXPECT_EQ(raw.scalar("PRAGMA foreign_key_check"), "");  // no violating row
-  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "3");
+  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "4");
   EXPECT_EQ(raw.scalar("PRAGMA journal_mode"), "delete");
 }
 
@@ -358,7 +358,12 @@ TEST(Corpus, UpgradesAVersionTwoCorpusInPlace) {
   Corpus(file).add_run(run_info("old"), {record("c1", AdsRole::kResponder, {0.1, 0.2, 0.3, 0.4})});
   {
     Raw raw(file);
-    raw.exec("ALTER TABLE conflicts DROP COLUMN p_unresolved");  // as version 2 wrote it
+    // as version 2 wrote it
+    for (const char* column : {"initiator_link_dir", "initiator_link_state", "initiator_at_crossing",
+                               "responder_link_dir", "responder_link_state", "responder_at_crossing",
+                               "p_unresolved"}) {
+      raw.exec(std::string("ALTER TABLE conflicts DROP COLUMN ") + column);
+    }
     raw.exec("PRAGMA user_version = 2");
   }
   EXPECT_NE(runtime_error_of([&] { Corpus corpus(file, Corpus::Mode::kReadOnly); })
@@ -368,12 +373,30 @@ TEST(Corpus, UpgradesAVersionTwoCorpusInPlace) {
   fresh.score.p_unresolved = 0.25;
   Corpus(file).add_run(run_info("new"), {fresh});
   Raw raw(file);
-  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "3");
+  EXPECT_EQ(raw.scalar("PRAGMA user_version"), "4");
   EXPECT_EQ(raw.scalar("SELECT count(*) FROM conflicts WHERE p_unresolved IS NULL"), "1");
+  EXPECT_EQ(raw.scalar("SELECT count(*) FROM conflicts WHERE initiator_link_state IS NULL"), "1");
   const std::vector<ConflictRecord> read = Corpus(file, Corpus::Mode::kReadOnly).conflicts();
   ASSERT_EQ(read.size(), 2u);
   EXPECT_EQ(read[0].score.p_unresolved, 0.25);  // run "new" sorts first
   EXPECT_EQ(read[1].score.p_unresolved, 0.0);
+}
+
+// Issue 18: each agent's link context is kept, so that `fraccol export` can write it.
+TEST(Corpus, KeepsEachAgentsLinkContext) {
+  const fs::path file = corpus_file();
+  ConflictRecord r = record("c1", AdsRole::kResponder, {0.1, 0.2, 0.3, 0.4});
+  r.initiator_context = {"-E0_0", "l", "r", false, "car"};
+  r.responder_context = {":J_c0_0", "", "G", true, "ped"};
+  Corpus(file).add_run(run_info("r"), {r});
+  const std::vector<ConflictRecord> read = Corpus(file, Corpus::Mode::kReadOnly).conflicts();
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].initiator_context.link_dir, "l");
+  EXPECT_EQ(read[0].initiator_context.link_state, "r");
+  EXPECT_FALSE(read[0].initiator_context.at_crossing);
+  EXPECT_EQ(read[0].responder_context.link_state, "G");
+  EXPECT_TRUE(read[0].responder_context.at_crossing);
+  EXPECT_EQ(read[0].responder_context.lane, ":J_c0_0");
 }
 
 }  // namespace

@@ -151,6 +151,7 @@ struct Family {
   std::string responder;
   std::string ads_role;
   std::string trigger;             ///< scripted agent whose trigger sets the conflict off
+                                   ///< ("" for a walker, which walks from its depart time)
   bool sumo_collision;             ///< SUMO records the pair's collision
 };
 
@@ -173,10 +174,9 @@ const std::vector<Family> kFamilies = {
     // The ADS as the violator: it runs the red across a car on green, and turns right across
     // a pedestrian who has the walk signal (the crossing's state decides the initiator).
     {"ads_red_light", {"signal_violation"}, "ads", "crosser", "initiator", "crosser", true},
-    {"ads_crosswalk", {"pedestrian_crosswalk_turning"}, "ads", "walker", "initiator", "walker",
-     true},
+    {"ads_crosswalk", {"pedestrian_crosswalk_turning"}, "ads", "walker", "initiator", "", true},
     {"pedestrian", {"pedestrian_midblock", "pedestrian_crosswalk_straight"}, "walker", "ads",
-     "responder", "walker", true},
+     "responder", "", true},
     {"cyclist", {"cyclist_crossing"}, "cyclist", "ads", "responder", "cyclist", true},
 };
 
@@ -227,8 +227,11 @@ TEST_P(FamilyScenario, ProducesItsConflictWithTheExpectedRolesAndPointOfReaction
   // Issue 10: every rollout of every shipped scenario is resolved.
   EXPECT_EQ(summary["p_unresolved"].get<double>(), 0.0);
   EXPECT_EQ(summary["recording_bound"].get<double>(), 15.0);
-  ASSERT_TRUE(run.triggers.contains(f.trigger)) << run.result.out << run.result.err;
-  const double trigger = run.triggers.at(f.trigger);
+  std::optional<double> trigger;
+  if (!f.trigger.empty()) {
+    ASSERT_TRUE(run.triggers.contains(f.trigger)) << run.result.out << run.result.err;
+    trigger = run.triggers.at(f.trigger);
+  }
 
   const Table& t = run.conflicts;
   const std::vector<std::size_t> rows = rows_between(t, f.initiator, f.responder);
@@ -243,7 +246,7 @@ TEST_P(FamilyScenario, ProducesItsConflictWithTheExpectedRolesAndPointOfReaction
   // may come up to 1 s before the scripted moment, e.g. the corridor-entry warning) and
   // before the conflict is over.
   const double por = std::stod(t.cell(r, "por"));
-  EXPECT_GE(por, trigger - 1.0);
+  if (trigger) EXPECT_GE(por, *trigger - 1.0);
   EXPECT_LT(por, std::stod(t.cell(r, "t_end")));
   // The ADS's own outcome is its logged level.
   EXPECT_EQ(t.cell(r, "ads_severity"), t.cell(r, "logged_severity"));
@@ -282,6 +285,56 @@ TEST_P(FamilyScenario, ExportThenScoreReproducesEveryConflictsProbabilities) {
     for (const char* p : {"p_L0", "p_L1", "p_L2", "p_none"}) {
       EXPECT_NEAR(std::stod(rescored.cell(by_id[id], p)), std::stod(t.cell(r, p)), 1e-9)
           << id << " " << p;
+    }
+  }
+}
+
+// Issue 18: the right of way is the engine's, so a conflict exported with its agents' road
+// context and none of its labels (initiator, responder, PoR, type blanked in META.csv) is
+// classified offline with the run's type and roles.
+TEST_P(FamilyScenario, ExportedContextAloneReproducesEveryConflictsTypeAndRoles) {
+  const Family& f = GetParam();
+  const FamilyRun& run = run_of(f.name);
+  ASSERT_EQ(run.result.code, 0) << run.result.err;
+  const fs::path dir = run.dir / "reclassify";
+  const std::string scenes = (dir / "scenes.csv").string(), meta = (dir / "meta.csv").string();
+  const Result e = fraccol("export " + (run.dir / "run").string() + " --scenes " + scenes +
+                               " --meta " + meta,
+                           dir);
+  ASSERT_EQ(e.code, 0) << e.err;
+  // Blank initiator, responder, por and conflict_type (cells 1-4; no cell holds a comma).
+  const std::string unlabelled = (dir / "unlabelled.csv").string();
+  {
+    std::ifstream in(meta);
+    std::ofstream out(unlabelled);
+    std::string line;
+    for (bool header = true; std::getline(in, line); header = false) {
+      std::vector<std::string> cells;
+      std::stringstream cell_stream(line);
+      for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(cell);
+      if (line.back() == ',') cells.emplace_back();
+      ASSERT_GE(cells.size(), 12u) << line;
+      if (!header) {
+        for (std::size_t i = 1; i <= 4; ++i) cells[i].clear();
+      }
+      for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+      out << '\n';
+    }
+  }
+  const Result s = fraccol("score --scenes " + scenes + " --meta " + unlabelled + " --out " +
+                               (dir / "results.csv").string(),
+                           dir);
+  ASSERT_EQ(s.code, 0) << s.err;
+  const Table rescored = read_table(dir / "results.csv");
+  std::map<std::string, std::size_t> by_id;
+  for (std::size_t r = 0; r < rescored.rows.size(); ++r) by_id[rescored.cell(r, "scene_id")] = r;
+  const Table& t = run.conflicts;
+  ASSERT_FALSE(t.rows.empty());
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string& id = t.cell(r, "scene_id");
+    ASSERT_TRUE(by_id.contains(id)) << id;
+    for (const char* column : {"conflict_type", "initiator", "responder"}) {
+      EXPECT_EQ(rescored.cell(by_id[id], column), t.cell(r, column)) << id << " " << column;
     }
   }
 }

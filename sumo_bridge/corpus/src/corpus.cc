@@ -1,4 +1,4 @@
-// Corpus schema (version 3, stored in PRAGMA user_version). Rollback journal (not WAL), so
+// Corpus schema (version 4, stored in PRAGMA user_version). Rollback journal (not WAL), so
 // the corpus is one file that can be copied once no run is writing to it. Doubles are REAL:
 // an exact binary round trip, except that −0.0 reads back as +0.0 (SQLite stores integral
 // REALs as integers) and NaN as NULL. A run is inserted in one transaction (BEGIN IMMEDIATE;
@@ -27,6 +27,11 @@
 //     p_unresolved REAL                           weight of unresolved rollouts (part of
 //                                                 P(none)); NULL in rows of a version-2
 //                                                 corpus, scored before it existed
+//     initiator_link_dir, initiator_link_state TEXT, initiator_at_crossing INTEGER (0/1),
+//     responder_link_dir, responder_link_state TEXT, responder_at_crossing INTEGER
+//                                                 each agent's next link at the onset
+//                                                 (AgentContext; risk/right_of_way.h);
+//                                                 NULL in rows of a corpus before version 4
 //   outcomes      the PMF, 4 rows per conflict; PRIMARY KEY (run_id, scene_id, level)
 //     run_id, scene_id TEXT → conflicts, level TEXT (L0 | L1 | L2 | none), probability REAL
 //   trajectories  the two windowed trajectories, one row per sample;
@@ -39,6 +44,7 @@
 
 #include <sqlite3.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -58,9 +64,14 @@ using sqlite::file_of;
 using sqlite::Statement;
 using sqlite::Transaction;
 
-constexpr int kSchemaVersion = 3;  // 2: runs.release; 3: conflicts.p_unresolved
-// A version-2 corpus opened for writing is upgraded in place (the column added, NULL).
-constexpr int kUpgradableVersion = 2;
+constexpr int kSchemaVersion = 4;  // 2: runs.release; 3: conflicts.p_unresolved; 4: link context
+// A version-2 or -3 corpus opened for writing is upgraded in place (the columns added, NULL).
+constexpr int kOldestUpgradableVersion = 2;
+// The columns each version added to conflicts, in the order a fresh schema has them last.
+constexpr std::string_view kAddedInVersion3 = "p_unresolved REAL";
+constexpr std::array<std::string_view, 6> kAddedInVersion4 = {
+    "initiator_link_dir TEXT",  "initiator_link_state TEXT", "initiator_at_crossing INTEGER",
+    "responder_link_dir TEXT",  "responder_link_state TEXT", "responder_at_crossing INTEGER"};
 constexpr int kBusyTimeoutMs = 60000;
 
 constexpr std::string_view kSchema = R"sql(
@@ -104,6 +115,12 @@ CREATE TABLE conflicts (
   initiator_lane TEXT NOT NULL,
   responder_lane TEXT NOT NULL,
   p_unresolved REAL,
+  initiator_link_dir TEXT,
+  initiator_link_state TEXT,
+  initiator_at_crossing INTEGER,
+  responder_link_dir TEXT,
+  responder_link_state TEXT,
+  responder_at_crossing INTEGER,
   PRIMARY KEY (run_id, scene_id)
 );
 CREATE TABLE outcomes (
@@ -152,9 +169,13 @@ void ensure_schema(sqlite3* db, Corpus::Mode mode) {
   if (mode == Corpus::Mode::kReadWrite) transaction.emplace(db);  // no racing creator
   const int version = user_version(db);
   if (version == kSchemaVersion) return;
-  if (version == kUpgradableVersion && mode == Corpus::Mode::kReadWrite) {
-    // The column goes last, where a version-3 schema has it (merges copy rows with *).
-    exec(db, "ALTER TABLE conflicts ADD COLUMN p_unresolved REAL");
+  if (version >= kOldestUpgradableVersion && version < kSchemaVersion &&
+      mode == Corpus::Mode::kReadWrite) {
+    // The columns go last, where a fresh schema has them (merges copy rows with *).
+    if (version < 3) exec(db, "ALTER TABLE conflicts ADD COLUMN " + std::string(kAddedInVersion3));
+    for (std::string_view column : kAddedInVersion4) {
+      exec(db, "ALTER TABLE conflicts ADD COLUMN " + std::string(column));
+    }
     exec(db, "PRAGMA user_version = " + std::to_string(kSchemaVersion));
     transaction->commit();
     return;
@@ -200,8 +221,11 @@ struct Inserts {
                  "INSERT INTO conflicts (run_id, scene_id, conflict_type, conflict_group,"
                  " initiator, responder, initiator_type, responder_type, por, t_start, t_end,"
                  " min_ttc, ads_role, ads_severity, nrm_severity, logged_severity, fc,"
-                 " injury_risk, initiator_lane, responder_lane, p_unresolved)"
-                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                 " injury_risk, initiator_lane, responder_lane, p_unresolved,"
+                 " initiator_link_dir, initiator_link_state, initiator_at_crossing,"
+                 " responder_link_dir, responder_link_state, responder_at_crossing)"
+                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?,"
+                 " ?, ?, ?, ?, ?, ?)"),
         outcome(db,
                 "INSERT INTO outcomes (run_id, scene_id, level, probability) VALUES (?, ?, ?, ?)"),
         sample(db,
@@ -239,7 +263,11 @@ void insert_conflict(Inserts& in, const std::string& run_id, const ConflictRecor
             risk::to_string(c.responder.type), c.por, r.t_start, r.t_end, r.min_ttc,
             to_string(r.ads_role), level_text(r.ads_severity), risk::to_string(r.score.nrm.level),
             risk::to_string(r.score.logged.level), r.score.pmf.fc(), r.score.expected_injury_risk,
-            r.initiator_context.lane, r.responder_context.lane, r.score.p_unresolved)
+            r.initiator_context.lane, r.responder_context.lane, r.score.p_unresolved,
+            r.initiator_context.link_dir, r.initiator_context.link_state,
+            static_cast<std::int64_t>(r.initiator_context.at_crossing),
+            r.responder_context.link_dir, r.responder_context.link_state,
+            static_cast<std::int64_t>(r.responder_context.at_crossing))
       .run("insert conflict" + context);
   for (risk::Level level : risk::kAllLevels) {
     in.outcome.bind(run_id, r.scene_id, risk::to_string(level), r.score.pmf[level])
@@ -362,7 +390,9 @@ std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& 
               "SELECT run_id, scene_id, conflict_type, por, t_start, t_end, min_ttc, ads_role,"
               " ads_severity, nrm_severity, logged_severity, injury_risk, initiator_lane,"
               " responder_lane, initiator, responder, initiator_type, responder_type,"
-              " p_unresolved FROM conflicts WHERE ?1 IS NULL OR run_id = ?1 ORDER BY run_id, scene_id");
+              " p_unresolved, initiator_link_dir, initiator_link_state, initiator_at_crossing,"
+              " responder_link_dir, responder_link_state, responder_at_crossing"
+              " FROM conflicts WHERE ?1 IS NULL OR run_id = ?1 ORDER BY run_id, scene_id");
   Statement trajectories(db_,
                          "SELECT role, agent_id, agent_type, length, width, mass, t, x, y,"
                          " heading, speed FROM trajectories WHERE run_id = ? AND scene_id = ?"
@@ -401,6 +431,12 @@ std::vector<ConflictRecord> Corpus::conflicts(const std::optional<std::string>& 
     r.conflict.responder.type =
         parse_stored(risk::parse_agent_type, q.text(17), "responder_type", context);
     if (!q.is_null(18)) r.score.p_unresolved = q.real(18);  // NULL: scored before version 3
+    // NULL before version 4: the context is unknown, as in a run that read none.
+    for (auto [context_of, first] : {std::pair{&r.initiator_context, 19}, {&r.responder_context, 22}}) {
+      context_of->link_dir = q.optional_text(first).value_or("");
+      context_of->link_state = q.optional_text(first + 1).value_or("");
+      context_of->at_crossing = !q.is_null(first + 2) && q.integer(first + 2) != 0;
+    }
     if (detail == Detail::kFull) read_trajectories(trajectories, run, r);
     read_outcomes(outcomes, run, r);
     out.push_back(std::move(r));

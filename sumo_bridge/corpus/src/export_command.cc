@@ -22,7 +22,8 @@ constexpr std::string_view kCorpusFile = "corpus.sqlite";
 constexpr std::string_view kScenesHeader =
     "scene_id,agent_id,agent_type,t,x,y,heading,speed,length,width,mass";
 constexpr std::string_view kMetaHeader =
-    "scene_id,initiator,responder,por,conflict_type,gt_severity";
+    "scene_id,initiator,responder,por,conflict_type,gt_severity,"
+    "link_dir_1,link_state_1,crossing_1,link_dir_2,link_state_2,crossing_2";
 
 // 17 significant digits: the shortest precision that reads back as the same double.
 std::string exact(double value) { return fmt::format("{:.17g}", value); }
@@ -44,10 +45,19 @@ void write_scene_rows(std::ostream& out, const std::string& scene_id, const risk
 }
 
 void write_meta_row(std::ostream& out, const std::string& scene_id, const risk::ConflictCase& c,
-                    std::optional<risk::Level> gt_severity) {
+                    std::optional<risk::Level> gt_severity, const risk::SceneContext& context) {
   out << csv_cell(scene_id) << ',' << csv_cell(c.initiator.id) << ',' << csv_cell(c.responder.id) << ','
       << exact(c.por) << ',' << risk::to_string(c.type) << ','
-      << (gt_severity ? risk::to_string(*gt_severity) : "") << '\n';
+      << (gt_severity ? risk::to_string(*gt_severity) : "");
+  for (const std::optional<risk::RoadContext>& agent : context) {
+    if (!agent) {
+      out << ",,,";
+      continue;
+    }
+    out << ',' << csv_cell(agent->link_dir) << ',' << csv_cell(agent->link_state) << ','
+        << (agent->at_crossing ? "1" : "0");
+  }
+  out << '\n';
 }
 
 namespace {
@@ -119,7 +129,8 @@ std::size_t run_export(const ExportArgs& args) {
       const std::string scene_id = prefixed ? run + '/' + r.scene_id : r.scene_id;
       write_scene_rows(scenes.stream(), scene_id, r.conflict.initiator);
       write_scene_rows(scenes.stream(), scene_id, r.conflict.responder);
-      write_meta_row(meta.stream(), scene_id, r.conflict);
+      write_meta_row(meta.stream(), scene_id, r.conflict, std::nullopt,
+                     {road_context(r.initiator_context), road_context(r.responder_context)});
       ++exported;
     }
   }

@@ -106,8 +106,9 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     meta_used += m != nullptr;
     if (inputs.require_gt) require_gt(*scene, m, meta_file);
     const std::size_t first_line = scene->first_line;
-    const risk::ConflictAnalysis analysis = risk::analyse_conflict(
-        scene->agents[0], scene->agents[1], overrides_of(*scene, m, meta_file));
+    const risk::ConflictAnalysis analysis =
+        risk::analyse_conflict(scene->agents[0], scene->agents[1], overrides_of(*scene, m, meta_file),
+                               m ? m->context : risk::SceneContext{});
     const risk::ConflictCase conflict = make_case(std::move(*scene), analysis);
     if (const std::string why = risk::por_outside_logs(conflict); !why.empty()) {
       // Only a given PoR can be outside the logs (an inferred one never is) — or an

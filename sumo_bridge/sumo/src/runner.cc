@@ -38,25 +38,6 @@ double seconds_since(Clock::time_point start) {
 // Samples kept per agent [s]: the longest conflict window plus the detector's grace.
 constexpr double kRetention = 30.0;
 
-// Right-of-way rank of a SUMO link state (SUMO_Road_Networks, "link state"): 2 priority
-// (G, M, O), 1 must yield (g, m, y, o, =), 0 must stop (r, s, u, w). Unknown: nullopt.
-std::optional<int> priority_rank(const std::string& state) {
-  if (state.size() != 1) return std::nullopt;
-  switch (state[0]) {
-    case 'G': case 'M': case 'O': return 2;
-    case 'g': case 'm': case 'y': case 'o': case '=': return 1;
-    case 'r': case 's': case 'u': case 'w': return 0;
-    default: return std::nullopt;
-  }
-}
-
-// Taxonomy.md initiator rule 1: the agent whose link does not have the right of way.
-std::optional<int> right_of_way_violator(const AgentContext& a, const AgentContext& b) {
-  const auto ra = priority_rank(a.link_state), rb = priority_rank(b.link_state);
-  if (!ra || !rb || *ra == *rb) return std::nullopt;
-  return *ra < *rb ? 0 : 1;
-}
-
 risk::DetectorConfig detector_config(const RunOptions& options) {
   risk::DetectorConfig config;
   config.ttc_threshold = options.ttc_threshold;
@@ -65,16 +46,6 @@ risk::DetectorConfig detector_config(const RunOptions& options) {
 
 AgentContext to_context(const LinkContext& link, const std::string& vtype) {
   return AgentContext{link.lane, link.link_dir, link.link_state, link.at_crossing, vtype};
-}
-
-// Taxonomy.md types 24 and 25: with a person at a crossing, a vehicle that violates the
-// crossing's right of way (it must yield: a walk signal against its g, a prioritised
-// crossing against its m) is the initiator of a crosswalk conflict, straight or turning by
-// its link's direction.
-risk::ConflictType crosswalk_type(const AgentContext& vehicle) {
-  const bool straight = vehicle.link_dir == "s" || vehicle.link_dir.empty();
-  return straight ? risk::ConflictType::kPedestrianCrosswalkStraight
-                  : risk::ConflictType::kPedestrianCrosswalkTurning;
 }
 
 // One conflict on its way through the pool: built on the stepping thread, scored on a worker.
@@ -334,25 +305,10 @@ class Run {
     ConflictRecord& r = slot.record;
     const AgentContext& ca = slot.context_a;
     const AgentContext& cb = slot.context_b;
-    // Right of way decides the initiator of crossing conflicts only (taxonomy.md rule 1);
-    // in a rear end the lead at a red light is still the lead.
-    // With a person at a crossing it decides VRU conflicts too (rule 1: a vehicle entering
-    // a crossing while the pedestrian has priority); a person who steps out against it keeps
-    // the type analysed (a dart-out), a vehicle that does not yield makes it a crosswalk one.
-    risk::ConflictAnalysis analysis = risk::analyse_conflict(slot.a, slot.b);
-    const std::optional<int> violator = right_of_way_violator(ca, cb);
-    const risk::ConflictGroup group = risk::group_of(analysis.type);
-    const bool at_crossing = ca.at_crossing || cb.at_crossing;
-    if (violator && (group == risk::ConflictGroup::kCrossing ||
-                     (group == risk::ConflictGroup::kVru && at_crossing))) {
-      risk::AnalysisOverrides overrides;
-      overrides.initiator = *violator == 0 ? slot.a.id : slot.b.id;
-      const AgentContext& v = *violator == 0 ? ca : cb;
-      if (group == risk::ConflictGroup::kVru && !v.at_crossing) {
-        overrides.type = crosswalk_type(v);
-      }
-      analysis = risk::analyse_conflict(slot.a, slot.b, overrides);
-    }
+    // Right of way (taxonomy.md rule 1) decides crossing conflicts, and VRU ones at a
+    // crossing, from both agents' SUMO context (risk/right_of_way.h).
+    const risk::ConflictAnalysis analysis =
+        risk::analyse_conflict(slot.a, slot.b, {}, {road_context(ca), road_context(cb)});
     const bool a_initiates = analysis.initiator == 0;
     r.conflict.scene_id = r.scene_id;
     r.conflict.initiator = std::move(a_initiates ? slot.a : slot.b);
@@ -362,11 +318,6 @@ class Run {
     r.conflict.por = std::min(std::max(analysis.por, r.t_start - detector_horizon_),
                               r.conflict.responder.t_end());
     r.conflict.type = analysis.type;
-    const AgentContext& initiator_context = a_initiates ? ca : cb;
-    if (violator && initiator_context.link_state == "r" &&
-        risk::group_of(analysis.type) == risk::ConflictGroup::kCrossing) {
-      r.conflict.type = risk::ConflictType::kSignalViolation;
-    }
     r.initiator_context = a_initiates ? ca : cb;
     r.responder_context = a_initiates ? cb : ca;
     const std::string& ads = scenario_.ads.id;

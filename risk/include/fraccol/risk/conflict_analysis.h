@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fraccol/risk/conflict.h"
+#include "fraccol/risk/right_of_way.h"
 #include "fraccol/risk/trajectory.h"
 
 namespace fraccol::risk {
@@ -33,7 +34,11 @@ struct AnalysisOverrides {
 /// consistently with them (e.g. a given initiator fixes the responder). A given PoR is kept
 /// as it is (por_outside_logs() says whether it is usable); an inferred one lies in the
 /// responder's log and, where the logs overlap, not before the initiator's first sample.
+/// With the agents' road context (right_of_way.h) the right of way decides the initiator of
+/// crossing conflicts (and of VRU conflicts at a crossing) and the type where it can; what the
+/// overrides give still wins.
 ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
-                                  const AnalysisOverrides& overrides = {});
+                                  const AnalysisOverrides& overrides = {},
+                                  const SceneContext& context = {});
 
 }  // namespace fraccol::risk

@@ -1,7 +1,8 @@
 #pragma once
 // Streaming readers of the offline scoring inputs (README "Formats"):
 //   SCENES.csv  scene_id,agent_id,agent_type,t,x,y,heading,speed,length,width[,mass]
-//   META.csv    scene_id,initiator,responder,por,conflict_type,gt_severity
+//   META.csv    scene_id,initiator,responder,por,conflict_type,gt_severity[,link_dir_1,
+//               link_state_1,crossing_1,link_dir_2,link_state_2,crossing_2]
 // A scene's rows form one contiguous block (rows inside it in any order), so only one
 // scene is held in memory at a time.
 #include <cstddef>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "fraccol/risk/conflict.h"
+#include "fraccol/risk/right_of_way.h"
 #include "fraccol/risk/severity.h"
 #include "fraccol/risk/trajectory.h"
 
@@ -52,6 +54,9 @@ struct SceneMeta {
   std::optional<double> por;
   std::optional<ConflictType> conflict_type;
   std::optional<Level> gt_severity;
+  /// Road context of the scene's first and second agent (in SCENES.csv order), for the right
+  /// of way and the turn and crosswalk types (right_of_way.h); nullopt where not given.
+  SceneContext context;
   std::size_t line = 0;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fraccol/risk/conflict.h"
+#include "fraccol/risk/right_of_way.h"
 #include "fraccol/risk/scorer.h"
 #include "fraccol/risk/severity.h"
 
@@ -28,6 +29,11 @@ struct AgentContext {
   bool at_crossing = false; ///< a person on a crossing, or on a walking area with one next
   std::string vtype;        ///< SUMO vType id
 };
+
+/// What the engine's right of way reads of it (risk/right_of_way.h).
+inline risk::RoadContext road_context(const AgentContext& c) {
+  return risk::RoadContext{c.link_dir, c.link_state, c.at_crossing};
+}
 
 struct ConflictRecord {
   std::string scene_id;          ///< unique within a run, e.g. "c000017"; also the export key

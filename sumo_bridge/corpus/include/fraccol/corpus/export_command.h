@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "fraccol/risk/conflict.h"
+#include "fraccol/risk/right_of_way.h"
 #include "fraccol/risk/severity.h"
 
 #include "fraccol/corpus/conflict_filter.h"
@@ -43,11 +44,13 @@ std::string_view scenes_csv_header();
 std::string_view meta_csv_header();
 /// One agent's SCENES.csv rows, 17 significant digits (also used by `fraccol benchmark`).
 void write_scene_rows(std::ostream& out, const std::string& scene_id, const risk::Trajectory& agent);
-/// One META.csv row fixing initiator, responder, PoR and conflict type; gt_severity is left
-/// empty when not given.
+/// One META.csv row fixing initiator, responder, PoR and conflict type, then each agent's
+/// road context (the initiator's first, as the scene rows are written); gt_severity and
+/// unknown contexts are left empty.
 void write_meta_row(std::ostream& out, const std::string& scene_id,
                     const risk::ConflictCase& conflict,
-                    std::optional<risk::Level> gt_severity = std::nullopt);
+                    std::optional<risk::Level> gt_severity = std::nullopt,
+                    const risk::SceneContext& context = {});
 
 /// Writes args.scenes and args.meta atomically and returns the number of conflicts
 /// exported. risk::InputError when DIR holds no readable corpus, a flag is bad or the --run
