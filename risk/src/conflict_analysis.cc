@@ -74,6 +74,17 @@ constexpr double kTurnYawRateCue = 0.1;  // [rad/s]
 constexpr double kTurnMin = 45 * kDeg;
 constexpr double kStraightMaxTurn = 20 * kDeg;
 
+// --- Further types (issue 18) ----------------------------------------------------------------
+// A turn of more than 150° (the opposite band) is a U-turn (taxonomy #22).
+constexpr double kUTurnMin = 150 * kDeg;
+// Reverse motion beyond the stopped band (taxonomy #23: negative speed).
+constexpr double kBackingSpeed = -kStoppedSpeed;  // [m/s]
+// A lane change begun from v ≈ 0 is a pull-out (taxonomy #10: departs from v ≈ 0).
+constexpr double kPullOutSpeed = 0.5;  // [m/s]
+// Taxonomy #4: the lead's a > 0 within 3 s before its braking; above the |a| < 0.5 m/s² band
+// that #3 counts as steady speed.
+constexpr double kAccelerating = 0.5;  // [m/s²]
+
 // --- Corridors ------------------------------------------------------------------------------
 // A VRU within 0.5 m of the vehicle's corridor, heading in (taxonomy.md #26).
 constexpr double kVruCorridorMargin = 0.5;  // [m]
@@ -848,11 +859,24 @@ ConflictType lane_change_type(const Scene& s, int changer) {
   return cut_in ? ConflictType::kCutIn : ConflictType::kLaneChangeSideswipe;
 }
 
+// Taxonomy #4: a lead that accelerated (a > kAccelerating) within kBrakeLookback before the
+// braking that leads into the conflict.
+bool accelerated_before_braking(const Scene& s, int lead) {
+  const auto onset = brake_onset(s, lead);
+  if (!onset) return false;
+  const std::size_t from = s.grid.index_at(s.t(*onset) - kBrakeLookback);
+  for (std::size_t k = from; k < *onset; ++k) {
+    if (acceleration(s, lead, k) > kAccelerating) return true;
+  }
+  return false;
+}
+
 ConflictType rear_end_type(const Scene& s) {
   const int lead = lead_index(s);
   if (stopped_at(s, lead, s.onset)) return ConflictType::kRearEndLeadStopped;
   if (acceleration(s, lead, strongest_braking(s, lead)) < kDecelerating) {
-    return ConflictType::kRearEndLeadDecelerating;
+    return accelerated_before_braking(s, lead) ? ConflictType::kRearEndLeadAcceleratingThenBraking
+                                                : ConflictType::kRearEndLeadDecelerating;
   }
   return ConflictType::kRearEndLeadSlower;
 }
@@ -861,17 +885,178 @@ bool has_vru(const Scene& s) {
   return is_vulnerable(s.at(0).type) || is_vulnerable(s.at(1).type);
 }
 
-ConflictType classify(const Scene& s) {
+// --- Turns from heading change and link direction (taxonomy #12, #16–#19, #22, #29) --------
+
+// A link direction's turn: +1 left (l, L), −1 right (r, R), 2 U-turn (t), 0 straight (s);
+// nullopt when unknown.
+std::optional<int> link_turn(const SceneContext& context, int who) {
+  const auto& c = context[static_cast<std::size_t>(who)];
+  if (!c || c->link_dir.empty()) return std::nullopt;
+  const char d = c->link_dir[0];
+  if (d == 'l' || d == 'L') return 1;
+  if (d == 'r' || d == 'R') return -1;
+  if (d == 't') return 2;
+  return 0;
+}
+
+bool turns_by_link(const SceneContext& context, int who) {
+  const auto turn = link_turn(context, who);
+  return turn && *turn != 0;
+}
+
+// The turner: the one agent whose link turns while the other's does not (the road says so
+// before the heading does: a turner waiting for a gap has not yawed yet), else the clear
+// turner by heading.
+std::optional<int> context_turner(const Scene& s, const SceneContext& context) {
+  const bool t0 = turns_by_link(context, 0);
+  const bool t1 = turns_by_link(context, 1);
+  if (t0 != t1) {
+    const int turner = t0 ? 0 : 1;
+    // The other agent goes straight by its link or by its heading.
+    const auto other = link_turn(context, 1 - turner);
+    if (other ? *other == 0 : std::abs(turn_of(s, 1 - turner).angle) < kStraightMaxTurn) {
+      return turner;
+    }
+    return std::nullopt;
+  }
+  return clear_turner(s);
+}
+
+// Heading gap between `who` at grid index k and the other agent at index j.
+double heading_gap_between(const Scene& s, int who, std::size_t k, std::size_t j) {
+  return std::abs(wrap_angle(s.state(who, k).heading - s.state(1 - who, j).heading));
+}
+
+// The other agent beside `who` at grid index k: their centres apart across `who`'s heading
+// by more than half their summed widths (not in one lane, one behind the other).
+bool alongside(const Scene& s, int who, std::size_t k) {
+  const AgentState a = s.state(who, k);
+  const Vec2 d = position(s.state(1 - who, k)) - position(a);
+  const double across = std::abs(cross(direction(a.heading), d));
+  return across > (s.at(0).width + s.at(1).width) / 2;
+}
+
+// Types of a vehicle-vehicle conflict with a turner, or nullopt to classify by geometry.
+std::optional<ConflictType> turn_type(const Scene& s, const SceneContext& context) {
+  const auto turner = context_turner(s, context);
+  if (!turner) return std::nullopt;
+  const Turn turn = turn_of(s, *turner);
+  const auto by_link = link_turn(context, *turner);
+  if ((by_link && *by_link == 2) || std::abs(turn.angle) > kUTurnMin) return ConflictType::kUTurn;
+  const bool left = by_link ? *by_link == 1 : turn.angle > 0;
+  // The two directions before the turn, and the turner's after it against the other's.
+  const std::size_t before = turn.onset.value_or(s.window_begin);
+  const std::size_t after = s.grid.index_at(s.t(s.close) + kTurnCompletion);
+  const double initial = heading_gap_between(s, *turner, before, before);
+  const double final = heading_gap_between(s, *turner, after, s.close);
+  if (initial < kSameDirectionMax) {
+    // Across a vehicle alongside (taxonomy #12); one behind the other is a rear end, whichever
+    // of them turns (CRSS 21–31: "stopped / slower / decelerating, turning").
+    if (!alongside(s, *turner, before)) return std::nullopt;
+    return ConflictType::kSameDirectionTurn;
+  }
+  if (left && initial > kOppositeMin) return ConflictType::kLeftTurnAcrossPathOpposite;
+  // Into the other's path: the turner ends up going its way.
+  if (final < kSameDirectionMax && std::abs(turn.angle) > kTurnMin) {
+    return left ? ConflictType::kLeftTurnIntoPath : ConflictType::kRightTurnIntoPath;
+  }
+  if (left && initial >= kCrossingMin) return ConflictType::kLeftTurnAcrossPathLateral;
+  return std::nullopt;
+}
+
+// Taxonomy #29: a vehicle turning across a cyclist riding alongside it in its direction.
+bool cyclist_hook(const Scene& s, const SceneContext& context) {
+  const int bike = vru_index(s);
+  if (s.at(bike).type != AgentType::kBicycle) return false;
+  const int vehicle = 1 - bike;
+  const Turn turn = turn_of(s, vehicle);
+  const bool turning = turns_by_link(context, vehicle) ||
+                       (turn.onset && std::abs(turn.angle) > kTurnMin);
+  if (!turning) return false;
+  const std::size_t before = turn.onset.value_or(s.window_begin);
+  return heading_gap(s, before) < kSameDirectionMax &&
+         std::abs(turn_of(s, bike).angle) < kStraightMaxTurn;
+}
+
+// --- Backing (taxonomy #23): negative speed along the heading --------------------------------
+
+bool backing_at(const Scene& s, int who, std::size_t k) {
+  return s.logged(who, k) && s.state(who, k).speed < kBackingSpeed;
+}
+
+// The agent that reverses in the conflict window (the faster reverser if both do).
+std::optional<int> backer(const Scene& s) {
+  std::array<double, 2> slowest{0, 0};
+  for (int who = 0; who < 2; ++who) {
+    for (std::size_t k = s.window_begin; k <= s.close; ++k) {
+      if (backing_at(s, who, k)) slowest[static_cast<std::size_t>(who)] =
+                                     std::min(slowest[static_cast<std::size_t>(who)], s.state(who, k).speed);
+    }
+  }
+  if (slowest[0] == 0 && slowest[1] == 0) return std::nullopt;
+  return slowest[0] <= slowest[1] ? 0 : 1;
+}
+
+// Reverse-motion onset: the start of the run of negative speed holding the first backing.
+std::optional<std::size_t> reverse_onset(const Scene& s, int who) {
+  const auto first = first_index(s.window_begin, s.close, [&](std::size_t k) { return backing_at(s, who, k); });
+  if (!first) return std::nullopt;
+  return run_start(*first, [&](std::size_t k) { return s.logged(who, k) && s.state(who, k).speed < 0; });
+}
+
+// --- Lateral manoeuvres (taxonomy #5, #7, #8, #10, #11, #13) ---------------------------------
+
+// The changer ends behind the other (its front short of the other's rear): its own lane
+// change made it the follower (taxonomy #5).
+bool ends_behind(const Scene& s, int changer) {
+  const int other = 1 - changer;
+  const AgentState sc = s.state(changer, s.close);
+  const AgentState so = s.state(other, s.close);
+  const double ahead = direction(so.heading).dot(position(sc) - position(so));
+  return ahead < -(s.at(changer).length + s.at(other).length) / 2;
+}
+
+// Taxonomy #10: the changer was standing (|v| < kPullOutSpeed) within kBrakeLookback before
+// its lateral motion began: it departed from v ≈ 0 into the other's lane.
+bool pulled_out(const Scene& s, int changer) {
+  const auto onset = lateral_onset(s, changer);
+  if (!onset) return false;
+  const std::size_t from = s.grid.index_at(s.t(*onset) - kBrakeLookback);
+  for (std::size_t k = from; k <= *onset; ++k) {
+    if (s.logged(changer, k) && std::abs(s.state(changer, k).speed) < kPullOutSpeed) return true;
+  }
+  return false;
+}
+
+ConflictType lateral_type(const Scene& s, int changer, double gap) {
+  if (pulled_out(s, changer)) return ConflictType::kPullOut;
+  if (s.at(changer).type == AgentType::kMotorcycle) return ConflictType::kMotorcycleFiltering;
+  if (gap < kSameDirectionMax && ends_behind(s, changer)) {
+    return ConflictType::kRearEndFollowerManoeuvre;
+  }
+  return lane_change_type(s, changer);
+}
+
+ConflictType classify(const Scene& s, const SceneContext& context) {
   const double gap = heading_gap(s, s.onset);
-  if (has_vru(s)) return vru_type(s, gap);
+  if (has_vru(s)) {
+    if (cyclist_hook(s, context)) return ConflictType::kCyclistTurnHook;
+    return vru_type(s, gap);
+  }
+  if (backer(s)) return ConflictType::kBacking;
+  if (const auto turned = turn_type(s, context)) return *turned;
   if (gap >= kCrossingMin) {
     if (left_turn_across_opposite(s)) return ConflictType::kLeftTurnAcrossPathOpposite;
     return gap > kOppositeMin ? ConflictType::kHeadOn : ConflictType::kStraightCrossingPath;
   }
   if (const auto changer = lateral_changer(s, kLaneChangeOffset)) {
-    return lane_change_type(s, *changer);
+    return lateral_type(s, *changer, gap);
   }
-  if (gap < kSameDirectionMax) return rear_end_type(s);
+  if (gap < kSameDirectionMax) {
+    // Taxonomy #11: a lateral offset toward the other without a lane change.
+    if (lateral_changer(s, kEncroachmentOffset)) return ConflictType::kDrift;
+    return rear_end_type(s);
+  }
   return ConflictType::kOther;
 }
 
@@ -879,9 +1064,9 @@ ConflictType classify(const Scene& s) {
 // Roles and PoR per type
 
 enum class InitiatorRule { kLead, kFollower, kLateralChanger, kTurner, kFirstEntrant, kVru,
-                           kVehicle, kOrdered };
+                           kVehicle, kBacker, kOrdered };
 enum class PorRule { kLeadStop, kBrakeOnset, kReactionTtc, kLateralOnset, kTurnOnset,
-                     kCorridorEntry, kVruCorridor, kOnset };
+                     kCorridorEntry, kVruCorridor, kReverseOnset, kOnset };
 
 struct TypeRules {
   InitiatorRule initiator;
@@ -924,7 +1109,7 @@ TypeRules rules_for(ConflictType type) {
     case T::kPedestrianCrosswalkStraight:
     case T::kPedestrianAlongRoad:
     case T::kCyclistSameDirection: return {I::kVehicle, P::kVruCorridor};
-    case T::kBacking:
+    case T::kBacking: return {I::kBacker, P::kReverseOnset};
     case T::kOther: return {I::kOrdered, P::kOnset};
   }
   return {I::kOrdered, P::kOnset};
@@ -934,13 +1119,17 @@ int or_ordered_initiator(const Scene& s, std::optional<int> found) {
   return found ? *found : ordered_initiator(s);
 }
 
-int infer_initiator(InitiatorRule rule, const Scene& s) {
+int infer_initiator(InitiatorRule rule, const Scene& s, const SceneContext& context) {
   switch (rule) {
     case InitiatorRule::kLead: return lead_index(s);
     case InitiatorRule::kFollower: return 1 - lead_index(s);
     case InitiatorRule::kLateralChanger:
       return or_ordered_initiator(s, lateral_changer(s, kEncroachmentOffset));
-    case InitiatorRule::kTurner: return turner_index(s);
+    case InitiatorRule::kTurner: {
+      const auto turner = context_turner(s, context);
+      return turner ? *turner : turner_index(s);
+    }
+    case InitiatorRule::kBacker: return or_ordered_initiator(s, backer(s));
     case InitiatorRule::kFirstEntrant: return or_ordered_initiator(s, first_entrant(s));
     case InitiatorRule::kVru: return vru_index(s);
     case InitiatorRule::kVehicle: return 1 - vru_index(s);
@@ -966,6 +1155,7 @@ double infer_por(PorRule rule, int initiator, const Scene& s) {
       return entry ? s.t(*entry) - kEntryWarning : reaction_ttc_time(s);
     }
     case PorRule::kVruCorridor: return cue_time_or_reaction_ttc(s, vru_approach(s, vru_index(s)));
+    case PorRule::kReverseOnset: return cue_time_or_reaction_ttc(s, reverse_onset(s, initiator));
     case PorRule::kOnset: return s.t(s.onset);
   }
   return s.t(s.onset);
@@ -994,12 +1184,14 @@ ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
   const Scene s = make_scene(a, b);
   ConflictAnalysis out;
   out.onset = s.t(s.onset);
-  out.type = overrides.type ? *overrides.type : classify(s);
+  out.type = overrides.type ? *overrides.type : classify(s, context);
   const RightOfWay row = right_of_way(out.type, context);
   if (!overrides.type && row.type) out.type = *row.type;
   const TypeRules rules = rules_for(out.type);
   const auto given = initiator_override(a, b, overrides);
-  out.initiator = given ? *given : row.initiator ? *row.initiator : infer_initiator(rules.initiator, s);
+  out.initiator = given            ? *given
+                  : row.initiator ? *row.initiator
+                                  : infer_initiator(rules.initiator, s, context);
   const Trajectory& initiator = out.initiator == 0 ? a : b;
   const Trajectory& responder = out.initiator == 0 ? b : a;
   if (overrides.por) {

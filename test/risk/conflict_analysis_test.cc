@@ -90,18 +90,65 @@ MotionProfile lateral_move(double x0, double y0, double heading, double v_long, 
   };
 }
 
-// Eastward at v, then from t_turn a 90° left turn of radius r, then northward.
-MotionProfile left_turn(double x0, double y0, double v, double t_turn, double r) {
+// Eastward at v, then from t_turn a left turn of radius r through `angle`, then straight on.
+MotionProfile arc_turn(double x0, double y0, double v, double t_turn, double r, double angle) {
   const double cx = x0 + v * t_turn;
   const double cy = y0 + r;
-  const double turn_duration = kPi / 2 * r / v;
+  const double turn_duration = angle * r / v;
   return [=](double t) {
     if (t <= t_turn) return Motion{x0 + v * t, y0, 0, v};
-    if (t <= t_turn + turn_duration) {
-      const double theta = v * (t - t_turn) / r;
-      return Motion{cx + r * std::sin(theta), cy - r * std::cos(theta), theta, v};
+    const double theta = v * (std::min(t, t_turn + turn_duration) - t_turn) / r;
+    const double after = std::max(0.0, t - t_turn - turn_duration) * v;
+    return Motion{cx + r * std::sin(theta) + after * std::cos(theta),
+                  cy - r * std::cos(theta) + after * std::sin(theta), theta, v};
+  };
+}
+
+// Eastward at v, then from t_turn a 90° left turn of radius r, then northward.
+MotionProfile left_turn(double x0, double y0, double v, double t_turn, double r) {
+  return arc_turn(x0, y0, v, t_turn, r, kPi / 2);
+}
+
+// Eastward: from v0 accelerating at `accel` until t_accel, then steady, then from t_brake
+// braking at `decel` to a stop.
+MotionProfile accelerate_then_brake(double x0, double y0, double v0, double accel, double t_accel,
+                                    double t_brake, double decel) {
+  return [=](double t) {
+    const double ta = std::min(t, t_accel);
+    double x = x0 + v0 * ta + accel * ta * ta / 2;
+    const double v1 = v0 + accel * t_accel;
+    if (t <= t_accel) return Motion{x, y0, 0, v0 + accel * t};
+    x += v1 * (std::min(t, t_brake) - t_accel);
+    if (t <= t_brake) return Motion{x, y0, 0, v1};
+    const double tau = std::min(t - t_brake, v1 / decel);
+    return Motion{x + v1 * tau - decel * tau * tau / 2, y0, 0, v1 - decel * tau};
+  };
+}
+
+// Standing at (x0, y0) facing east until t_start, then pulling out to the left at `angle`,
+// accelerating at `accel` until it has moved `lateral` sideways, then east at that speed.
+MotionProfile pull_out(double x0, double y0, double t_start, double angle, double accel,
+                       double lateral) {
+  const double path = lateral / std::sin(angle);       // along the slanted part [m]
+  const double t_slant = std::sqrt(2 * path / accel);  // its duration [s]
+  const double v_end = accel * t_slant;
+  return [=](double t) {
+    if (t <= t_start) return Motion{x0, y0, 0, 0};
+    const double tau = t - t_start;
+    if (tau <= t_slant) {
+      const double d = accel * tau * tau / 2;
+      return Motion{x0 + d * std::cos(angle), y0 + d * std::sin(angle), angle, accel * tau};
     }
-    return Motion{cx + r, cy + v * (t - t_turn - turn_duration), kPi / 2, v};
+    return Motion{x0 + path * std::cos(angle) + v_end * (tau - t_slant), y0 + lateral, 0, v_end};
+  };
+}
+
+// Standing at (x0, y0) facing `heading` until t_start, then reversing at `speed` (> 0).
+MotionProfile reverse_from(double x0, double y0, double heading, double speed, double t_start) {
+  return [=](double t) {
+    const double d = -speed * std::max(0.0, t - t_start);
+    return Motion{x0 + d * std::cos(heading), y0 + d * std::sin(heading), heading,
+                  t >= t_start ? -speed : 0};
   };
 }
 
@@ -112,6 +159,15 @@ MotionProfile walk_from(double x0, double y0, double heading, double v, double t
     return Motion{x0 + d * std::cos(heading), y0 + d * std::sin(heading), heading,
                   t >= t_start ? v : 0};
   };
+}
+
+// The scene's mirror image in the x axis (left and right swapped).
+Trajectory mirrored(Trajectory x) {
+  for (AgentState& p : x.samples) {
+    p.y = -p.y;
+    p.heading = std::remainder(-p.heading, 2 * kPi);
+  }
+  return x;
 }
 
 // The scene rotated by `angle` about the origin, then shifted by (dx, dy).
@@ -137,7 +193,83 @@ struct Case {
   ConflictType type;
   std::string initiator;
   std::optional<double> por;  // nullopt: the PoR is the onset t0
+  SceneContext context = {};  // the agents' road context, where the type needs it
 };
+
+constexpr Footprint kMotorcycle{AgentType::kMotorcycle, 2.2, 0.8};
+
+RoadContext dir(const std::string& link_dir) { return RoadContext{link_dir, "", false}; }
+
+// The scenes of the types that issue 18 added, each with its hand-worked cue.
+void add_issue18_cases(std::vector<Case>& cases) {
+  // Lead 30 m ahead at 10 m/s accelerates at 1 m/s² for 2 s, then brakes at 6 m/s² from 2.5 s:
+  // brake onset 2.5 s.
+  cases.push_back({"rear_end_lead_accelerating_then_braking", track("f", kCar, cruise(0, 0, 0, 15), 7),
+                   track("l", kCar, accelerate_then_brake(30, 0, 10, 1, 2.0, 2.5, 6), 7),
+                   ConflictType::kRearEndLeadAcceleratingThenBraking, "l", 2.5});
+  // The follower at 20 m/s changes from the left lane into the lane of a 10 m/s car 45 m
+  // ahead (moving right at 1 m/s from 1 s) and runs into its back at 4.05 s: lateral onset 1.0 s.
+  cases.push_back({"rear_end_follower_manoeuvre",
+                   track("c", kCar, lateral_move(0, 3.5, 0, 20, 1.0, -1.0, 3.5), 7),
+                   track("l", kCar, cruise(45, 0, 0, 10), 7), ConflictType::kRearEndFollowerManoeuvre,
+                   "c", 1.0});
+  // A car standing at the kerb 3.2 m right of a 12 m/s car's lane pulls out at 30° from 1 s
+  // (2 m/s²) into it, 40 m ahead: its lateral speed 2τ · sin 30° passes 0.3 m/s at τ = 0.3 s.
+  cases.push_back({"pull_out", track("r", kCar, cruise(0, 0, 0, 12), 7),
+                   track("p", kCar, pull_out(40, -3.2, 1.0, kPi / 6, 2.0, 3.2), 7),
+                   ConflictType::kPullOut, "p", 1.3});
+  // A car 2.6 m left of another, both at 15 m/s, drifts right at 0.5 m/s from 1 s by 1 m
+  // (no lane change) until they touch: lateral onset 1.0 s.
+  cases.push_back({"drift", track("d", kCar, lateral_move(0, 2.6, 0, 15, 1.0, -0.5, 1.0), 6),
+                   track("r", kCar, cruise(0, 0, 0, 15), 6), ConflictType::kDrift, "d", 1.0});
+  // The cut-in of ClassifiesEachRecognisedScene by a motorcycle: lateral onset 1.0 s.
+  cases.push_back({"motorcycle_filtering",
+                   track("m", kMotorcycle, lateral_move(30, 3.5, 0, 15, 1.0, -1.0, 3.5), 7),
+                   track("r", kCar, cruise(0, 0, 0, 20), 7), ConflictType::kMotorcycleFiltering,
+                   "m", 1.0});
+  // A car facing north 6 m north of a 10 m/s eastbound car's lane reverses south at 1.5 m/s
+  // from 1 s across it: reverse-motion onset 1.0 s.
+  cases.push_back({"backing", track("r", kCar, cruise(-40, 0, 0, 10), 7),
+                   track("b", kCar, reverse_from(0, 6, kPi / 2, 1.5, 1.0), 7),
+                   ConflictType::kBacking, "b", 1.0});
+  // Eastbound at 5 m/s, a U-turn of radius 1.75 m from 2 s into the westbound lane ahead of
+  // a 12 m/s westbound car: turn onset 2.0 s.
+  cases.push_back({"u_turn", track("u", kCar, arc_turn(0, -1.75, 5, 2.0, 1.75, kPi), 6),
+                   track("o", kCar, cruise(60, 1.75, kPi, 12), 6), ConflictType::kUTurn, "u", 2.0});
+  // Eastbound at 10 m/s, a left turn (r = 10 m) from 2 s into the northbound lane x = 0, just
+  // ahead of a 14 m/s northbound car coming from its right: turn onset 2.0 s.
+  cases.push_back({"left_turn_into_path", track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7),
+                   track("r", kCar, cruise(0, -50, kPi / 2, 14), 7),
+                   ConflictType::kLeftTurnIntoPath, "t", 2.0});
+  // Its mirror image: a right turn into the path of a car coming from the left.
+  cases.push_back({"right_turn_into_path",
+                   mirrored(track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7)),
+                   mirrored(track("r", kCar, cruise(0, -50, kPi / 2, 14), 7)),
+                   ConflictType::kRightTurnIntoPath, "t", 2.0});
+  // The same left turn across a 12 m/s southbound car from its left (x = −3.5 m), whose path
+  // it crosses at t ≈ 2.7 s: turn onset 2.0 s.
+  cases.push_back({"left_turn_across_path_lateral",
+                   track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7),
+                   track("r", kCar, cruise(-3.5, 33, -kPi / 2, 12), 7),
+                   ConflictType::kLeftTurnAcrossPathLateral, "t", 2.0});
+  // From the left lane a right turn (r = 8 m, 8 m/s) from 2 s across a 10 m/s car alongside
+  // in the right lane: turn onset 2.0 s.
+  cases.push_back({"same_direction_turn",
+                   mirrored(track("t", kCar, left_turn(-20, 0, 8, 2.0, 8), 6)),
+                   track("r", kCar, cruise(-26, -3.5, 0, 10), 6), ConflictType::kSameDirectionTurn,
+                   "t", 2.0});
+  // The same right turn across a 5 m/s cyclist riding straight on alongside, 2 m to its
+  // right: turn onset 2.0 s.
+  cases.push_back({"cyclist_turn_hook", mirrored(track("t", kCar, left_turn(-20, 0, 8, 2.0, 8), 6)),
+                   track("bike", kBicycle, cruise(1.29 - 13.6, -2, 0, 5), 6),
+                   ConflictType::kCyclistTurnHook, "t", 2.0});
+  // A left-turner waiting in the junction (standing, not yet yawing) for an oncoming car: only
+  // its link's direction tells the turn; the right of way is the oncoming car's.
+  cases.push_back({"left_turn_across_path_opposite_by_link", track("t", kCar, cruise(0, 0, 0, 0), 6),
+                   track("o", kCar, cruise(40, 0.5, kPi, 12), 6),
+                   ConflictType::kLeftTurnAcrossPathOpposite, "t", std::nullopt,
+                   {dir("l"), dir("s")}});
+}
 
 // Follower at 15 m/s behind a lead 25 m ahead (20.5 m bumper gap) that brakes at 4 m/s² from
 // t = 2 s: the lead's brake onset, 2.0 s, is the cue.
@@ -211,6 +343,7 @@ std::vector<Case> recognised_cases() {
   cases.push_back({"cyclist_same_direction", track("car", kCar, cruise(0, 0, 0, 12), 6),
                    track("bike", kBicycle, cruise(40, 0.8, 0, 5), 6),
                    ConflictType::kCyclistSameDirection, "car", 8.85 / 7});
+  add_issue18_cases(cases);
   // Two straight paths converging at 50° on the origin at t = 6 s: no rule of a named type
   // matches; the 12 m/s car closes far faster than the 4 m/s one (rule 4), PoR = t0.
   const double h = 50 * kPi / 180;
@@ -235,7 +368,7 @@ void expect_matches(const Case& c, const ConflictAnalysis& result, const Traject
 TEST(ConflictAnalysis, ClassifiesEachRecognisedScene) {
   for (const Case& c : recognised_cases()) {
     SCOPED_TRACE(c.name);
-    expect_matches(c, analyse_conflict(c.a, c.b), c.a, c.b);
+    expect_matches(c, analyse_conflict(c.a, c.b, {}, c.context), c.a, c.b);
   }
 }
 
@@ -252,8 +385,8 @@ TEST(ConflictAnalysis, OtherTypePorIsTheOnset) {
 TEST(ConflictAnalysis, SwappedOrderGivesSameTypeInitiatorAndPor) {
   for (const Case& c : recognised_cases()) {
     SCOPED_TRACE(c.name);
-    const ConflictAnalysis forward = analyse_conflict(c.a, c.b);
-    const ConflictAnalysis swapped = analyse_conflict(c.b, c.a);
+    const ConflictAnalysis forward = analyse_conflict(c.a, c.b, {}, c.context);
+    const ConflictAnalysis swapped = analyse_conflict(c.b, c.a, {}, {c.context[1], c.context[0]});
     EXPECT_EQ(to_string(swapped.type), to_string(forward.type));
     EXPECT_EQ(by_id(swapped, c.b, c.a).id, by_id(forward, c.a, c.b).id);
     EXPECT_NEAR(swapped.por, forward.por, 1e-9);
@@ -266,19 +399,52 @@ TEST(ConflictAnalysis, RigidTransformLeavesTypeRolesAndPorUnchanged) {
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> shift(-1000, 1000);
   for (const Case& c : recognised_cases()) {
-    const ConflictAnalysis original = analyse_conflict(c.a, c.b);
+    const ConflictAnalysis original = analyse_conflict(c.a, c.b, {}, c.context);
     for (int i = 0; i < 4; ++i) {
       const double rotation = angle(rng);
       const double dx = shift(rng);
       const double dy = shift(rng);
       SCOPED_TRACE(c.name + " rotated " + std::to_string(rotation));
       const ConflictAnalysis moved = analyse_conflict(transformed(c.a, rotation, dx, dy),
-                                                      transformed(c.b, rotation, dx, dy));
+                                                      transformed(c.b, rotation, dx, dy), {},
+                                                      c.context);
       EXPECT_EQ(to_string(moved.type), to_string(original.type));
       EXPECT_EQ(moved.initiator, original.initiator);
       // Rounding in the rotated boxes may move a threshold crossing by one grid step.
       EXPECT_NEAR(moved.por, original.por, kDt + 1e-9);
     }
+  }
+}
+
+// A left turn's mirror image is a right turn and the other way round; the across-path left
+// turns have no mirror type (a right turn across the path of traffic is a left-hand-traffic
+// manoeuvre the right-hand-traffic taxonomy does not name), so they are left out.
+std::optional<ConflictType> mirror_type(ConflictType type) {
+  switch (type) {
+    case ConflictType::kLeftTurnIntoPath: return ConflictType::kRightTurnIntoPath;
+    case ConflictType::kRightTurnIntoPath: return ConflictType::kLeftTurnIntoPath;
+    case ConflictType::kLeftTurnAcrossPathOpposite:
+    case ConflictType::kLeftTurnAcrossPathLateral: return std::nullopt;
+    default: return type;
+  }
+}
+
+std::optional<RoadContext> mirrored(std::optional<RoadContext> c) {
+  if (c && (c->link_dir == "l" || c->link_dir == "r")) c->link_dir = c->link_dir == "l" ? "r" : "l";
+  return c;
+}
+
+TEST(ConflictAnalysis, MirrorImageGivesTheMirroredTypeSameInitiatorAndPor) {
+  for (const Case& c : recognised_cases()) {
+    const auto expected = mirror_type(c.type);
+    if (!expected) continue;
+    SCOPED_TRACE(c.name + " mirrored");
+    const Trajectory a = mirrored(c.a), b = mirrored(c.b);
+    const ConflictAnalysis result =
+        analyse_conflict(a, b, {}, {mirrored(c.context[0]), mirrored(c.context[1])});
+    EXPECT_EQ(to_string(result.type), to_string(*expected));
+    EXPECT_EQ(by_id(result, a, b).id, c.initiator);
+    EXPECT_NEAR(result.por, c.por.value_or(result.onset), kCueTolerance);
   }
 }
 

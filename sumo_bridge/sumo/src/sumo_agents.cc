@@ -96,6 +96,12 @@ LinkContext read_link_context(const std::string& id, bool person) {
         break;
       }
     }
+  } else if (!c.lane.empty() && c.lane[0] == ':') {
+    // Inside the junction: the direction of the connection it is on (an internal lane's one
+    // link keeps its connection's dir). Its state there is the internal junction's, not the
+    // right of way the vehicle entered with, so it stays unknown.
+    const std::vector<libsumo::TraCIConnection> links = libsumo::Lane::getLinks(c.lane);
+    if (!links.empty()) c.link_dir = links.front().direction;
   }
   return c;
 }

@@ -40,6 +40,8 @@ class AgentReader {
 /// SUMO context of one agent now (lane, next link's direction and state), for the few agents
 /// in open conflicts. A person on a crossing, or on a walking area with a crossing next, is
 /// `at_crossing`, and its link state is that crossing's (its pedestrian signal, or M / m).
+/// A vehicle inside a junction (on an internal lane) has its connection's direction and no
+/// link state.
 struct LinkContext {
   std::string lane;
   std::string link_dir;
