@@ -81,9 +81,10 @@ constexpr double kUTurnMin = 150 * kDeg;
 constexpr double kBackingSpeed = -kStoppedSpeed;  // [m/s]
 // A lane change begun from v ≈ 0 is a pull-out (taxonomy #10: departs from v ≈ 0).
 constexpr double kPullOutSpeed = 0.5;  // [m/s]
-// Taxonomy #4: the lead's a > 0 within 3 s before its braking; above the |a| < 0.5 m/s² band
-// that #3 counts as steady speed.
-constexpr double kAccelerating = 0.5;  // [m/s²]
+// Taxonomy #4: the lead's a > 0 within 3 s before its braking, taken as a speed gain of at
+// least 2 m/s there: a car pulling away from a stop or a slower speed. SUMO's drivers vary
+// their speed by ±1 m/s while holding it (Krauss's dawdling), which is not accelerating.
+constexpr double kAccelerationGain = 2.0;  // [m/s]
 
 // --- Corridors ------------------------------------------------------------------------------
 // A VRU within 0.5 m of the vehicle's corridor, heading in (taxonomy.md #26).
@@ -859,14 +860,18 @@ ConflictType lane_change_type(const Scene& s, int changer) {
   return cut_in ? ConflictType::kCutIn : ConflictType::kLaneChangeSideswipe;
 }
 
-// Taxonomy #4: a lead that accelerated (a > kAccelerating) within kBrakeLookback before the
-// braking that leads into the conflict.
+// Taxonomy #4: a lead that sped up within kBrakeLookback before the braking that leads into
+// the conflict — by at least kAccelerationGain from its slowest there (a car pulling away,
+// not the jitter of a driver holding its speed).
 bool accelerated_before_braking(const Scene& s, int lead) {
   const auto onset = brake_onset(s, lead);
   if (!onset) return false;
   const std::size_t from = s.grid.index_at(s.t(*onset) - kBrakeLookback);
-  for (std::size_t k = from; k < *onset; ++k) {
-    if (acceleration(s, lead, k) > kAccelerating) return true;
+  double slowest = kInf;
+  for (std::size_t k = from; k <= *onset; ++k) {
+    if (!s.logged(lead, k)) continue;
+    slowest = std::min(slowest, s.state(lead, k).speed);
+    if (s.state(lead, k).speed - slowest >= kAccelerationGain) return true;
   }
   return false;
 }
@@ -950,9 +955,9 @@ std::optional<ConflictType> turn_type(const Scene& s, const SceneContext& contex
   const double initial = heading_gap_between(s, *turner, before, before);
   const double final = heading_gap_between(s, *turner, after, s.close);
   if (initial < kSameDirectionMax) {
-    // Across a vehicle alongside (taxonomy #12); one behind the other is a rear end, whichever
-    // of them turns (CRSS 21–31: "stopped / slower / decelerating, turning").
-    if (!alongside(s, *turner, before)) return std::nullopt;
+    // Across a vehicle alongside (taxonomy #12); one behind the other when the conflict
+    // begins is a rear end, whichever of them turns (CRSS 21–31: "stopped, turning", …).
+    if (!alongside(s, *turner, before) || !alongside(s, *turner, s.onset)) return std::nullopt;
     return ConflictType::kSameDirectionTurn;
   }
   if (left && initial > kOppositeMin) return ConflictType::kLeftTurnAcrossPathOpposite;

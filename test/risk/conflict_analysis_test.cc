@@ -202,10 +202,10 @@ RoadContext dir(const std::string& link_dir) { return RoadContext{link_dir, "", 
 
 // The scenes of the types that issue 18 added, each with its hand-worked cue.
 void add_issue18_cases(std::vector<Case>& cases) {
-  // Lead 30 m ahead at 10 m/s accelerates at 1 m/s² for 2 s, then brakes at 6 m/s² from 2.5 s:
-  // brake onset 2.5 s.
+  // Lead 30 m ahead at 10 m/s speeds up at 1.5 m/s² for 2 s (by 3 m/s), then brakes at
+  // 6 m/s² from 2.5 s: brake onset 2.5 s.
   cases.push_back({"rear_end_lead_accelerating_then_braking", track("f", kCar, cruise(0, 0, 0, 15), 7),
-                   track("l", kCar, accelerate_then_brake(30, 0, 10, 1, 2.0, 2.5, 6), 7),
+                   track("l", kCar, accelerate_then_brake(30, 0, 10, 1.5, 2.0, 2.5, 6), 7),
                    ConflictType::kRearEndLeadAcceleratingThenBraking, "l", 2.5});
   // The follower at 20 m/s changes from the left lane into the lane of a 10 m/s car 45 m
   // ahead (moving right at 1 m/s from 1 s) and runs into its back at 4.05 s: lateral onset 1.0 s.
@@ -446,6 +446,30 @@ TEST(ConflictAnalysis, MirrorImageGivesTheMirroredTypeSameInitiatorAndPor) {
     EXPECT_EQ(by_id(result, a, b).id, c.initiator);
     EXPECT_NEAR(result.por, c.por.value_or(result.onset), kCueTolerance);
   }
+}
+
+TEST(ConflictAnalysis, ALeadGainingLessThanTwoMetresPerSecondBeforeBrakingIsDecelerating) {
+  // As the accelerating-then-braking scene, but 0.5 m/s² for 2 s: a gain of 1 m/s.
+  const ConflictAnalysis r = analyse_conflict(
+      track("f", kCar, cruise(0, 0, 0, 15), 7),
+      track("l", kCar, accelerate_then_brake(30, 0, 10, 0.5, 2.0, 2.5, 6), 7));
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadDecelerating));
+  EXPECT_NEAR(r.por, 2.5, kCueTolerance);
+}
+
+// A turner and a vehicle behind it in its lane when the conflict begins are a rear end, even
+// if the follower has moved beside it by the time the turn begins.
+TEST(ConflictAnalysis, AFollowerInTheTurnersLaneAtTheOnsetIsARearEndNotASameDirectionTurn) {
+  // The lead stands at the stop line until 3 s, then turns right (r = 8 m) at 8 m/s; the
+  // follower at 12 m/s closes on it (TTC < 3 s at once) and changes to the lane on the right
+  // from 1.5 s, so that it is beside the lead when the lead starts turning.
+  const Trajectory lead = mirrored(track("l", kCar, [](double t) {
+    if (t < 3.0) return Motion{0, 0, 0, 0};
+    return arc_turn(-24, 0, 8, 3.0, 8, kPi / 2)(t);
+  }, 6));
+  const Trajectory follower = track("f", kCar, lateral_move(-30, 0, 0, 12, 1.5, -2.0, 3.5), 6);
+  const ConflictAnalysis r = analyse_conflict(follower, lead);
+  EXPECT_NE(to_string(r.type), to_string(ConflictType::kSameDirectionTurn));
 }
 
 TEST(ConflictAnalysis, OnsetIsFirstTtcBelowThreeSeconds) {

@@ -146,7 +146,7 @@ std::pair<std::string, std::string> sorted_pair(const std::string& a, const std:
 
 struct Family {
   std::string name;                ///< scenarios/<name>.yaml
-  std::set<std::string> types;     ///< conflict types that name the family
+  std::string type;                ///< the conflict type that names the family
   std::string initiator;
   std::string responder;
   std::string ads_role;
@@ -155,29 +155,24 @@ struct Family {
   bool sumo_collision;             ///< SUMO records the pair's collision
 };
 
-// What each scenario's header comment promises.
+// What each scenario's header comment promises: exactly one type (issue 18).
 const std::vector<Family> kFamilies = {
-    {"lead_brake", {"rear_end_lead_decelerating", "rear_end_lead_stopped"}, "lead", "ads",
-     "responder", "lead", false},
-    {"cut_in", {"cut_in"}, "cutter", "ads", "responder", "cutter", true},
-    {"merge", {"merge", "cut_in", "lane_change_sideswipe"}, "merger", "ads", "responder",
-     "merger", false},
-    {"red_light", {"signal_violation", "straight_crossing_path"}, "runner", "ads", "responder",
-     "runner", true},
-    {"left_turn", {"left_turn_across_path_opposite"}, "turner", "ads", "responder", "turner",
-     true},
+    {"lead_brake", "rear_end_lead_decelerating", "lead", "ads", "responder", "lead", false},
+    {"cut_in", "cut_in", "cutter", "ads", "responder", "cutter", true},
+    // A merge from the acceleration lane, typed as the cut-in it looks like in trajectories:
+    // the lane's end is not part of the road context yet (README, "Which types").
+    {"merge", "cut_in", "merger", "ads", "responder", "merger", false},
+    {"red_light", "signal_violation", "runner", "ads", "responder", "runner", true},
+    {"left_turn", "left_turn_across_path_opposite", "turner", "ads", "responder", "turner", true},
     // The ADS has no trigger: the oncoming car's (it comes within 80 m) bounds the turn.
-    {"ads_unprotected_turn",
-     {"left_turn_across_path_opposite", "left_turn_across_path_lateral", "straight_crossing_path",
-      "signal_violation"},
-     "ads", "oncoming", "initiator", "oncoming", false},
+    {"ads_unprotected_turn", "left_turn_across_path_opposite", "ads", "oncoming", "initiator",
+     "oncoming", false},
     // The ADS as the violator: it runs the red across a car on green, and turns right across
     // a pedestrian who has the walk signal (the crossing's state decides the initiator).
-    {"ads_red_light", {"signal_violation"}, "ads", "crosser", "initiator", "crosser", true},
-    {"ads_crosswalk", {"pedestrian_crosswalk_turning"}, "ads", "walker", "initiator", "", true},
-    {"pedestrian", {"pedestrian_midblock", "pedestrian_crosswalk_straight"}, "walker", "ads",
-     "responder", "", true},
-    {"cyclist", {"cyclist_crossing"}, "cyclist", "ads", "responder", "cyclist", true},
+    {"ads_red_light", "signal_violation", "ads", "crosser", "initiator", "crosser", true},
+    {"ads_crosswalk", "pedestrian_crosswalk_turning", "ads", "walker", "initiator", "", true},
+    {"pedestrian", "pedestrian_midblock", "walker", "ads", "responder", "", true},
+    {"cyclist", "cyclist_crossing", "cyclist", "ads", "responder", "cyclist", true},
 };
 
 struct FamilyRun {
@@ -238,7 +233,7 @@ TEST_P(FamilyScenario, ProducesItsConflictWithTheExpectedRolesAndPointOfReaction
   ASSERT_FALSE(rows.empty()) << "no conflict between " << f.initiator << " and " << f.responder;
   // One episode per pair is expected; the first is the family's conflict.
   const std::size_t r = rows.front();
-  EXPECT_TRUE(f.types.contains(t.cell(r, "conflict_type"))) << t.cell(r, "conflict_type");
+  EXPECT_EQ(t.cell(r, "conflict_type"), f.type);
   EXPECT_EQ(t.cell(r, "initiator"), f.initiator);
   EXPECT_EQ(t.cell(r, "responder"), f.responder);
   EXPECT_EQ(t.cell(r, "ads_role"), f.ads_role);

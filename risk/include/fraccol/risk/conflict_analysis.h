@@ -28,9 +28,12 @@ struct AnalysisOverrides {
 };
 
 /// Analyses two trajectories of one scene. Recognised types: rear-end (lead stopped /
-/// decelerating / slower), cut-in, lane-change sideswipe, head-on, straight crossing path,
-/// left turn across path (opposite direction), pedestrian and cyclist crossing; otherwise
-/// kOther with the ordered initiator rules. Overrides are honoured and the rest is inferred
+/// decelerating / slower / accelerating then braking, follower manoeuvre), cut-in,
+/// lane-change sideswipe, pull-out, drift, motorcycle filtering, same-direction turn, head-on,
+/// straight crossing path, left turn across path (opposite and lateral direction), left and
+/// right turn into path, U-turn, backing, pedestrian mid-block and along the road, cyclist
+/// crossing, hook and same direction; with the road context also signal violation and the
+/// crosswalk types; otherwise kOther with the ordered initiator rules. Overrides are honoured and the rest is inferred
 /// consistently with them (e.g. a given initiator fixes the responder). A given PoR is kept
 /// as it is (por_outside_logs() says whether it is usable); an inferred one lies in the
 /// responder's log and, where the logs overlap, not before the initiator's first sample.
