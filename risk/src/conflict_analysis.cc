@@ -941,6 +941,19 @@ bool alongside(const Scene& s, int who, std::size_t k) {
   return across > (s.at(0).width + s.at(1).width) / 2;
 }
 
+// How far `who` moved across its own initial heading from the window's start to the onset [m]
+// (a lane change moves it a lane width; driving on straight, nothing).
+double sideways_before_onset(const Scene& s, int who) {
+  const AgentState start = s.state(who, s.window_begin);
+  const Vec2 u = direction(start.heading);
+  double most = 0;
+  for (std::size_t k = s.window_begin; k <= s.onset; ++k) {
+    if (!s.logged(who, k)) continue;
+    most = std::max(most, std::abs(cross(u, position(s.state(who, k)) - position(start))));
+  }
+  return most;
+}
+
 // Types of a vehicle-vehicle conflict with a turner, or nullopt to classify by geometry.
 std::optional<ConflictType> turn_type(const Scene& s, const SceneContext& context) {
   const auto turner = context_turner(s, context);
@@ -958,6 +971,9 @@ std::optional<ConflictType> turn_type(const Scene& s, const SceneContext& contex
     // Across a vehicle alongside (taxonomy #12); one behind the other when the conflict
     // begins is a rear end, whichever of them turns (CRSS 21–31: "stopped, turning", …).
     if (!alongside(s, *turner, before) || !alongside(s, *turner, s.onset)) return std::nullopt;
+    // Beside it because it changed lanes (in SUMO a lane change may be a jump): its lane
+    // change, not the turn, brought them together.
+    if (sideways_before_onset(s, 1 - *turner) >= kLaneChangeOffset) return std::nullopt;
     return ConflictType::kSameDirectionTurn;
   }
   if (left && initial > kOppositeMin) return ConflictType::kLeftTurnAcrossPathOpposite;

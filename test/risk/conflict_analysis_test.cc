@@ -457,19 +457,28 @@ TEST(ConflictAnalysis, ALeadGainingLessThanTwoMetresPerSecondBeforeBrakingIsDece
   EXPECT_NEAR(r.por, 2.5, kCueTolerance);
 }
 
-// A turner and a vehicle behind it in its lane when the conflict begins are a rear end, even
-// if the follower has moved beside it by the time the turn begins.
-TEST(ConflictAnalysis, AFollowerInTheTurnersLaneAtTheOnsetIsARearEndNotASameDirectionTurn) {
-  // The lead stands at the stop line until 3 s, then turns right (r = 8 m) at 8 m/s; the
-  // follower at 12 m/s closes on it (TTC < 3 s at once) and changes to the lane on the right
-  // from 1.5 s, so that it is beside the lead when the lead starts turning.
-  const Trajectory lead = mirrored(track("l", kCar, [](double t) {
+// A lead standing at the stop line at the origin until 3 s, then turning right (r = 8 m) at
+// 8 m/s.
+Trajectory waiting_right_turner() {
+  return mirrored(track("l", kCar, [](double t) {
     if (t < 3.0) return Motion{0, 0, 0, 0};
     return arc_turn(-24, 0, 8, 3.0, 8, kPi / 2)(t);
   }, 6));
-  const Trajectory follower = track("f", kCar, lateral_move(-30, 0, 0, 12, 1.5, -2.0, 3.5), 6);
-  const ConflictAnalysis r = analyse_conflict(follower, lead);
-  EXPECT_NE(to_string(r.type), to_string(ConflictType::kSameDirectionTurn));
+}
+
+// A turner and a vehicle behind it in its lane when the conflict begins are a rear end, even
+// if the follower has moved beside it by the time the turn begins: here the follower at
+// 12 m/s closes on it (TTC < 3 s at once) and changes to the lane on the right from 1.5 s.
+// With the lane change a jump of one sample (as SUMO changes lanes without
+// --lanechange.duration: 3.5 m at 70 m/s at 1.0 s, from 60 m back), it is beside the waiting
+// turner before the conflict begins, but its lane change brought them together.
+TEST(ConflictAnalysis, AFollowerBehindOrBesideAWaitingTurnerByItsLaneChangeMakesNoSameDirectionTurn) {
+  for (const Trajectory& follower :
+       {track("f", kCar, lateral_move(-30, 0, 0, 12, 1.5, -2.0, 3.5), 6),
+        track("f", kCar, lateral_move(-60, 0, 0, 12, 1.0, -70.0, 3.5), 6)}) {
+    const ConflictAnalysis r = analyse_conflict(follower, waiting_right_turner());
+    EXPECT_NE(to_string(r.type), to_string(ConflictType::kSameDirectionTurn));
+  }
 }
 
 TEST(ConflictAnalysis, OnsetIsFirstTtcBelowThreeSeconds) {

@@ -171,6 +171,8 @@ const std::vector<Family> kFamilies = {
     // a pedestrian who has the walk signal (the crossing's state decides the initiator).
     {"ads_red_light", "signal_violation", "ads", "crosser", "initiator", "crosser", true},
     {"ads_crosswalk", "pedestrian_crosswalk_turning", "ads", "walker", "initiator", "", true},
+    {"ads_crosswalk_straight", "pedestrian_crosswalk_straight", "ads", "walker", "initiator", "",
+     true},
     {"pedestrian", "pedestrian_midblock", "walker", "ads", "responder", "", true},
     {"cyclist", "cyclist_crossing", "cyclist", "ads", "responder", "cyclist", true},
 };
