@@ -1058,6 +1058,12 @@ ConflictType lateral_type(const Scene& s, int changer, double gap) {
   return lane_change_type(s, changer);
 }
 
+// The centre of `who` at grid index k off the other's path by more than half their summed
+// widths: beside it, not in its lane.
+bool beside_path(const Scene& s, int who, std::size_t k) {
+  return std::abs(s.offsets_from_other_path(who)[k]) > (s.at(0).width + s.at(1).width) / 2;
+}
+
 ConflictType classify(const Scene& s, const SceneContext& context) {
   const double gap = heading_gap(s, s.onset);
   if (has_vru(s)) {
@@ -1074,8 +1080,12 @@ ConflictType classify(const Scene& s, const SceneContext& context) {
     return lateral_type(s, *changer, gap);
   }
   if (gap < kSameDirectionMax) {
-    // Taxonomy #11: a lateral offset toward the other without a lane change.
-    if (lateral_changer(s, kEncroachmentOffset)) return ConflictType::kDrift;
+    // Taxonomy #11: a lateral offset toward the other without a lane change, by an agent
+    // that started beside the other's path (in its lane it is a rear end, however it weaves).
+    if (const auto drifter = lateral_changer(s, kEncroachmentOffset);
+        drifter && beside_path(s, *drifter, s.window_begin)) {
+      return ConflictType::kDrift;
+    }
     return rear_end_type(s);
   }
   return ConflictType::kOther;

@@ -481,6 +481,15 @@ TEST(ConflictAnalysis, AFollowerBehindOrBesideAWaitingTurnerByItsLaneChangeMakes
   }
 }
 
+// A follower weaving 0.6 m within the lane of a lead standing 60 m ahead is in a rear end,
+// not a drift: it did not start beside the lead's path.
+TEST(ConflictAnalysis, WeavingInTheLeadsLaneIsNoDrift) {
+  const ConflictAnalysis r =
+      analyse_conflict(track("f", kCar, lateral_move(0, 0, 0, 15, 1.0, -0.5, 0.6), 6),
+                       track("l", kCar, cruise(60, 0, 0, 0), 6));
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadStopped));
+}
+
 TEST(ConflictAnalysis, OnsetIsFirstTtcBelowThreeSeconds) {
   // Lead slower scene: TTC = (35.5 − 5 t) / 5 < 3 from t = 4.1 s.
   const ConflictAnalysis result =
