@@ -175,6 +175,8 @@ const std::vector<Family> kFamilies = {
      true},
     {"pedestrian", "pedestrian_midblock", "walker", "ads", "responder", "", true},
     {"cyclist", "cyclist_crossing", "cyclist", "ads", "responder", "cyclist", true},
+    // The cyclist brakes ahead of the ADS in its lane; the vehicle initiates (taxonomy #30).
+    {"cyclist_ahead", "cyclist_same_direction", "ads", "cyclist", "initiator", "cyclist", false},
 };
 
 struct FamilyRun {
