@@ -932,13 +932,18 @@ double heading_gap_between(const Scene& s, int who, std::size_t k, std::size_t j
   return std::abs(wrap_angle(s.state(who, k).heading - s.state(1 - who, j).heading));
 }
 
-// The other agent beside `who` at grid index k: their centres apart across `who`'s heading
-// by more than half their summed widths (not in one lane, one behind the other).
+// The centre of `who` at grid index k off the other's path by more than half their summed
+// widths: beside it, not in its lane.
+bool beside_path(const Scene& s, int who, std::size_t k) {
+  return std::abs(s.offsets_from_other_path(who)[k]) > (s.at(0).width + s.at(1).width) / 2;
+}
+
+// `who` beside the other at grid index k: its centre off the other's heading line by more than
+// half their summed widths (not in the other's lane, ahead of or behind it).
 bool alongside(const Scene& s, int who, std::size_t k) {
-  const AgentState a = s.state(who, k);
-  const Vec2 d = position(s.state(1 - who, k)) - position(a);
-  const double across = std::abs(cross(direction(a.heading), d));
-  return across > (s.at(0).width + s.at(1).width) / 2;
+  const AgentState other = s.state(1 - who, k);
+  const double across = cross(direction(other.heading), position(s.state(who, k)) - position(other));
+  return std::abs(across) > (s.at(0).width + s.at(1).width) / 2;
 }
 
 // How far `who` moved across its own initial heading from the window's start to the onset [m]
@@ -1056,12 +1061,6 @@ ConflictType lateral_type(const Scene& s, int changer, double gap) {
     return ConflictType::kRearEndFollowerManoeuvre;
   }
   return lane_change_type(s, changer);
-}
-
-// The centre of `who` at grid index k off the other's path by more than half their summed
-// widths: beside it, not in its lane.
-bool beside_path(const Scene& s, int who, std::size_t k) {
-  return std::abs(s.offsets_from_other_path(who)[k]) > (s.at(0).width + s.at(1).width) / 2;
 }
 
 ConflictType classify(const Scene& s, const SceneContext& context) {

@@ -481,6 +481,18 @@ TEST(ConflictAnalysis, AFollowerBehindOrBesideAWaitingTurnerByItsLaneChangeMakes
   }
 }
 
+// A left-turner standing in the junction, yawed 8° into its turn, and a car coming up behind
+// it in its lane from 100 m back (0.4 m off its centre line) are a rear end: far behind, the
+// 8° put the follower 14 m "beside" the turner in the turner's own frame (seen in dense.yaml).
+TEST(ConflictAnalysis, AWaitingTurnersFollowerFarBehindInItsLaneIsARearEnd) {
+  const double yaw = -8 * kPi / 180;
+  const ConflictAnalysis r =
+      analyse_conflict(track("f", kCar, cruise(-100, 0.4, 0, 12.9), 8),
+                       track("t", kCar, cruise(0, 0, yaw, 0), 8), {}, {dir("s"), dir("l")});
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadStopped));
+  EXPECT_EQ(r.initiator, 1);  // the turner, the stopped lead
+}
+
 // A follower weaving 0.6 m within the lane of a lead standing 60 m ahead is in a rear end,
 // not a drift: it did not start beside the lead's path.
 TEST(ConflictAnalysis, WeavingInTheLeadsLaneIsNoDrift) {
