@@ -90,18 +90,65 @@ MotionProfile lateral_move(double x0, double y0, double heading, double v_long, 
   };
 }
 
-// Eastward at v, then from t_turn a 90° left turn of radius r, then northward.
-MotionProfile left_turn(double x0, double y0, double v, double t_turn, double r) {
+// Eastward at v, then from t_turn a left turn of radius r through `angle`, then straight on.
+MotionProfile arc_turn(double x0, double y0, double v, double t_turn, double r, double angle) {
   const double cx = x0 + v * t_turn;
   const double cy = y0 + r;
-  const double turn_duration = kPi / 2 * r / v;
+  const double turn_duration = angle * r / v;
   return [=](double t) {
     if (t <= t_turn) return Motion{x0 + v * t, y0, 0, v};
-    if (t <= t_turn + turn_duration) {
-      const double theta = v * (t - t_turn) / r;
-      return Motion{cx + r * std::sin(theta), cy - r * std::cos(theta), theta, v};
+    const double theta = v * (std::min(t, t_turn + turn_duration) - t_turn) / r;
+    const double after = std::max(0.0, t - t_turn - turn_duration) * v;
+    return Motion{cx + r * std::sin(theta) + after * std::cos(theta),
+                  cy - r * std::cos(theta) + after * std::sin(theta), theta, v};
+  };
+}
+
+// Eastward at v, then from t_turn a 90° left turn of radius r, then northward.
+MotionProfile left_turn(double x0, double y0, double v, double t_turn, double r) {
+  return arc_turn(x0, y0, v, t_turn, r, kPi / 2);
+}
+
+// Eastward: from v0 accelerating at `accel` until t_accel, then steady, then from t_brake
+// braking at `decel` to a stop.
+MotionProfile accelerate_then_brake(double x0, double y0, double v0, double accel, double t_accel,
+                                    double t_brake, double decel) {
+  return [=](double t) {
+    const double ta = std::min(t, t_accel);
+    double x = x0 + v0 * ta + accel * ta * ta / 2;
+    const double v1 = v0 + accel * t_accel;
+    if (t <= t_accel) return Motion{x, y0, 0, v0 + accel * t};
+    x += v1 * (std::min(t, t_brake) - t_accel);
+    if (t <= t_brake) return Motion{x, y0, 0, v1};
+    const double tau = std::min(t - t_brake, v1 / decel);
+    return Motion{x + v1 * tau - decel * tau * tau / 2, y0, 0, v1 - decel * tau};
+  };
+}
+
+// Standing at (x0, y0) facing east until t_start, then pulling out to the left at `angle`,
+// accelerating at `accel` until it has moved `lateral` sideways, then east at that speed.
+MotionProfile pull_out(double x0, double y0, double t_start, double angle, double accel,
+                       double lateral) {
+  const double path = lateral / std::sin(angle);       // along the slanted part [m]
+  const double t_slant = std::sqrt(2 * path / accel);  // its duration [s]
+  const double v_end = accel * t_slant;
+  return [=](double t) {
+    if (t <= t_start) return Motion{x0, y0, 0, 0};
+    const double tau = t - t_start;
+    if (tau <= t_slant) {
+      const double d = accel * tau * tau / 2;
+      return Motion{x0 + d * std::cos(angle), y0 + d * std::sin(angle), angle, accel * tau};
     }
-    return Motion{cx + r, cy + v * (t - t_turn - turn_duration), kPi / 2, v};
+    return Motion{x0 + path * std::cos(angle) + v_end * (tau - t_slant), y0 + lateral, 0, v_end};
+  };
+}
+
+// Standing at (x0, y0) facing `heading` until t_start, then reversing at `speed` (> 0).
+MotionProfile reverse_from(double x0, double y0, double heading, double speed, double t_start) {
+  return [=](double t) {
+    const double d = -speed * std::max(0.0, t - t_start);
+    return Motion{x0 + d * std::cos(heading), y0 + d * std::sin(heading), heading,
+                  t >= t_start ? -speed : 0};
   };
 }
 
@@ -112,6 +159,15 @@ MotionProfile walk_from(double x0, double y0, double heading, double v, double t
     return Motion{x0 + d * std::cos(heading), y0 + d * std::sin(heading), heading,
                   t >= t_start ? v : 0};
   };
+}
+
+// The scene's mirror image in the x axis (left and right swapped).
+Trajectory mirrored(Trajectory x) {
+  for (AgentState& p : x.samples) {
+    p.y = -p.y;
+    p.heading = std::remainder(-p.heading, 2 * kPi);
+  }
+  return x;
 }
 
 // The scene rotated by `angle` about the origin, then shifted by (dx, dy).
@@ -137,7 +193,83 @@ struct Case {
   ConflictType type;
   std::string initiator;
   std::optional<double> por;  // nullopt: the PoR is the onset t0
+  SceneContext context = {};  // the agents' road context, where the type needs it
 };
+
+constexpr Footprint kMotorcycle{AgentType::kMotorcycle, 2.2, 0.8};
+
+RoadContext dir(const std::string& link_dir) { return RoadContext{link_dir, "", false}; }
+
+// The scenes of the types that issue 18 added, each with its hand-worked cue.
+void add_issue18_cases(std::vector<Case>& cases) {
+  // Lead 30 m ahead at 10 m/s speeds up at 1.5 m/s² for 2 s (by 3 m/s), then brakes at
+  // 6 m/s² from 2.5 s: brake onset 2.5 s.
+  cases.push_back({"rear_end_lead_accelerating_then_braking", track("f", kCar, cruise(0, 0, 0, 15), 7),
+                   track("l", kCar, accelerate_then_brake(30, 0, 10, 1.5, 2.0, 2.5, 6), 7),
+                   ConflictType::kRearEndLeadAcceleratingThenBraking, "l", 2.5});
+  // The follower at 20 m/s changes from the left lane into the lane of a 10 m/s car 45 m
+  // ahead (moving right at 1 m/s from 1 s) and runs into its back at 4.05 s: lateral onset 1.0 s.
+  cases.push_back({"rear_end_follower_manoeuvre",
+                   track("c", kCar, lateral_move(0, 3.5, 0, 20, 1.0, -1.0, 3.5), 7),
+                   track("l", kCar, cruise(45, 0, 0, 10), 7), ConflictType::kRearEndFollowerManoeuvre,
+                   "c", 1.0});
+  // A car standing at the kerb 3.2 m right of a 12 m/s car's lane pulls out at 30° from 1 s
+  // (2 m/s²) into it, 40 m ahead: its lateral speed 2τ · sin 30° passes 0.3 m/s at τ = 0.3 s.
+  cases.push_back({"pull_out", track("r", kCar, cruise(0, 0, 0, 12), 7),
+                   track("p", kCar, pull_out(40, -3.2, 1.0, kPi / 6, 2.0, 3.2), 7),
+                   ConflictType::kPullOut, "p", 1.3});
+  // A car 2.6 m left of another, both at 15 m/s, drifts right at 0.5 m/s from 1 s by 1 m
+  // (no lane change) until they touch: lateral onset 1.0 s.
+  cases.push_back({"drift", track("d", kCar, lateral_move(0, 2.6, 0, 15, 1.0, -0.5, 1.0), 6),
+                   track("r", kCar, cruise(0, 0, 0, 15), 6), ConflictType::kDrift, "d", 1.0});
+  // The cut-in of ClassifiesEachRecognisedScene by a motorcycle: lateral onset 1.0 s.
+  cases.push_back({"motorcycle_filtering",
+                   track("m", kMotorcycle, lateral_move(30, 3.5, 0, 15, 1.0, -1.0, 3.5), 7),
+                   track("r", kCar, cruise(0, 0, 0, 20), 7), ConflictType::kMotorcycleFiltering,
+                   "m", 1.0});
+  // A car facing north 6 m north of a 10 m/s eastbound car's lane reverses south at 1.5 m/s
+  // from 1 s across it: reverse-motion onset 1.0 s.
+  cases.push_back({"backing", track("r", kCar, cruise(-40, 0, 0, 10), 7),
+                   track("b", kCar, reverse_from(0, 6, kPi / 2, 1.5, 1.0), 7),
+                   ConflictType::kBacking, "b", 1.0});
+  // Eastbound at 5 m/s, a U-turn of radius 1.75 m from 2 s into the westbound lane ahead of
+  // a 12 m/s westbound car: turn onset 2.0 s.
+  cases.push_back({"u_turn", track("u", kCar, arc_turn(0, -1.75, 5, 2.0, 1.75, kPi), 6),
+                   track("o", kCar, cruise(60, 1.75, kPi, 12), 6), ConflictType::kUTurn, "u", 2.0});
+  // Eastbound at 10 m/s, a left turn (r = 10 m) from 2 s into the northbound lane x = 0, just
+  // ahead of a 14 m/s northbound car coming from its right: turn onset 2.0 s.
+  cases.push_back({"left_turn_into_path", track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7),
+                   track("r", kCar, cruise(0, -50, kPi / 2, 14), 7),
+                   ConflictType::kLeftTurnIntoPath, "t", 2.0});
+  // Its mirror image: a right turn into the path of a car coming from the left.
+  cases.push_back({"right_turn_into_path",
+                   mirrored(track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7)),
+                   mirrored(track("r", kCar, cruise(0, -50, kPi / 2, 14), 7)),
+                   ConflictType::kRightTurnIntoPath, "t", 2.0});
+  // The same left turn across a 12 m/s southbound car from its left (x = −3.5 m), whose path
+  // it crosses at t ≈ 2.7 s: turn onset 2.0 s.
+  cases.push_back({"left_turn_across_path_lateral",
+                   track("t", kCar, left_turn(-30, -1.75, 10, 2.0, 10), 7),
+                   track("r", kCar, cruise(-3.5, 33, -kPi / 2, 12), 7),
+                   ConflictType::kLeftTurnAcrossPathLateral, "t", 2.0});
+  // From the left lane a right turn (r = 8 m, 8 m/s) from 2 s across a 10 m/s car alongside
+  // in the right lane: turn onset 2.0 s.
+  cases.push_back({"same_direction_turn",
+                   mirrored(track("t", kCar, left_turn(-20, 0, 8, 2.0, 8), 6)),
+                   track("r", kCar, cruise(-26, -3.5, 0, 10), 6), ConflictType::kSameDirectionTurn,
+                   "t", 2.0});
+  // The same right turn across a 5 m/s cyclist riding straight on alongside, 2 m to its
+  // right: turn onset 2.0 s.
+  cases.push_back({"cyclist_turn_hook", mirrored(track("t", kCar, left_turn(-20, 0, 8, 2.0, 8), 6)),
+                   track("bike", kBicycle, cruise(1.29 - 13.6, -2, 0, 5), 6),
+                   ConflictType::kCyclistTurnHook, "t", 2.0});
+  // A left-turner waiting in the junction (standing, not yet yawing) for an oncoming car: only
+  // its link's direction tells the turn; the right of way is the oncoming car's.
+  cases.push_back({"left_turn_across_path_opposite_by_link", track("t", kCar, cruise(0, 0, 0, 0), 6),
+                   track("o", kCar, cruise(40, 0.5, kPi, 12), 6),
+                   ConflictType::kLeftTurnAcrossPathOpposite, "t", std::nullopt,
+                   {dir("l"), dir("s")}});
+}
 
 // Follower at 15 m/s behind a lead 25 m ahead (20.5 m bumper gap) that brakes at 4 m/s² from
 // t = 2 s: the lead's brake onset, 2.0 s, is the cue.
@@ -211,6 +343,7 @@ std::vector<Case> recognised_cases() {
   cases.push_back({"cyclist_same_direction", track("car", kCar, cruise(0, 0, 0, 12), 6),
                    track("bike", kBicycle, cruise(40, 0.8, 0, 5), 6),
                    ConflictType::kCyclistSameDirection, "car", 8.85 / 7});
+  add_issue18_cases(cases);
   // Two straight paths converging at 50° on the origin at t = 6 s: no rule of a named type
   // matches; the 12 m/s car closes far faster than the 4 m/s one (rule 4), PoR = t0.
   const double h = 50 * kPi / 180;
@@ -235,7 +368,7 @@ void expect_matches(const Case& c, const ConflictAnalysis& result, const Traject
 TEST(ConflictAnalysis, ClassifiesEachRecognisedScene) {
   for (const Case& c : recognised_cases()) {
     SCOPED_TRACE(c.name);
-    expect_matches(c, analyse_conflict(c.a, c.b), c.a, c.b);
+    expect_matches(c, analyse_conflict(c.a, c.b, {}, c.context), c.a, c.b);
   }
 }
 
@@ -252,8 +385,8 @@ TEST(ConflictAnalysis, OtherTypePorIsTheOnset) {
 TEST(ConflictAnalysis, SwappedOrderGivesSameTypeInitiatorAndPor) {
   for (const Case& c : recognised_cases()) {
     SCOPED_TRACE(c.name);
-    const ConflictAnalysis forward = analyse_conflict(c.a, c.b);
-    const ConflictAnalysis swapped = analyse_conflict(c.b, c.a);
+    const ConflictAnalysis forward = analyse_conflict(c.a, c.b, {}, c.context);
+    const ConflictAnalysis swapped = analyse_conflict(c.b, c.a, {}, {c.context[1], c.context[0]});
     EXPECT_EQ(to_string(swapped.type), to_string(forward.type));
     EXPECT_EQ(by_id(swapped, c.b, c.a).id, by_id(forward, c.a, c.b).id);
     EXPECT_NEAR(swapped.por, forward.por, 1e-9);
@@ -266,20 +399,107 @@ TEST(ConflictAnalysis, RigidTransformLeavesTypeRolesAndPorUnchanged) {
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> shift(-1000, 1000);
   for (const Case& c : recognised_cases()) {
-    const ConflictAnalysis original = analyse_conflict(c.a, c.b);
+    const ConflictAnalysis original = analyse_conflict(c.a, c.b, {}, c.context);
     for (int i = 0; i < 4; ++i) {
       const double rotation = angle(rng);
       const double dx = shift(rng);
       const double dy = shift(rng);
       SCOPED_TRACE(c.name + " rotated " + std::to_string(rotation));
       const ConflictAnalysis moved = analyse_conflict(transformed(c.a, rotation, dx, dy),
-                                                      transformed(c.b, rotation, dx, dy));
+                                                      transformed(c.b, rotation, dx, dy), {},
+                                                      c.context);
       EXPECT_EQ(to_string(moved.type), to_string(original.type));
       EXPECT_EQ(moved.initiator, original.initiator);
       // Rounding in the rotated boxes may move a threshold crossing by one grid step.
       EXPECT_NEAR(moved.por, original.por, kDt + 1e-9);
     }
   }
+}
+
+// A left turn's mirror image is a right turn and the other way round; the across-path left
+// turns have no mirror type (a right turn across the path of traffic is a left-hand-traffic
+// manoeuvre the right-hand-traffic taxonomy does not name), so they are left out.
+std::optional<ConflictType> mirror_type(ConflictType type) {
+  switch (type) {
+    case ConflictType::kLeftTurnIntoPath: return ConflictType::kRightTurnIntoPath;
+    case ConflictType::kRightTurnIntoPath: return ConflictType::kLeftTurnIntoPath;
+    case ConflictType::kLeftTurnAcrossPathOpposite:
+    case ConflictType::kLeftTurnAcrossPathLateral: return std::nullopt;
+    default: return type;
+  }
+}
+
+std::optional<RoadContext> mirrored(std::optional<RoadContext> c) {
+  if (c && (c->link_dir == "l" || c->link_dir == "r")) c->link_dir = c->link_dir == "l" ? "r" : "l";
+  return c;
+}
+
+TEST(ConflictAnalysis, MirrorImageGivesTheMirroredTypeSameInitiatorAndPor) {
+  for (const Case& c : recognised_cases()) {
+    const auto expected = mirror_type(c.type);
+    if (!expected) continue;
+    SCOPED_TRACE(c.name + " mirrored");
+    const Trajectory a = mirrored(c.a), b = mirrored(c.b);
+    const ConflictAnalysis result =
+        analyse_conflict(a, b, {}, {mirrored(c.context[0]), mirrored(c.context[1])});
+    EXPECT_EQ(to_string(result.type), to_string(*expected));
+    EXPECT_EQ(by_id(result, a, b).id, c.initiator);
+    EXPECT_NEAR(result.por, c.por.value_or(result.onset), kCueTolerance);
+  }
+}
+
+TEST(ConflictAnalysis, ALeadGainingLessThanTwoMetresPerSecondBeforeBrakingIsDecelerating) {
+  // As the accelerating-then-braking scene, but 0.5 m/s² for 2 s: a gain of 1 m/s.
+  const ConflictAnalysis r = analyse_conflict(
+      track("f", kCar, cruise(0, 0, 0, 15), 7),
+      track("l", kCar, accelerate_then_brake(30, 0, 10, 0.5, 2.0, 2.5, 6), 7));
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadDecelerating));
+  EXPECT_NEAR(r.por, 2.5, kCueTolerance);
+}
+
+// A lead standing at the stop line at the origin until 3 s, then turning right (r = 8 m) at
+// 8 m/s.
+Trajectory waiting_right_turner() {
+  return mirrored(track("l", kCar, [](double t) {
+    if (t < 3.0) return Motion{0, 0, 0, 0};
+    return arc_turn(-24, 0, 8, 3.0, 8, kPi / 2)(t);
+  }, 6));
+}
+
+// A turner and a vehicle behind it in its lane when the conflict begins are a rear end, even
+// if the follower has moved beside it by the time the turn begins: here the follower at
+// 12 m/s closes on it (TTC < 3 s at once) and changes to the lane on the right from 1.5 s.
+// With the lane change a jump of one sample (as SUMO changes lanes without
+// --lanechange.duration: 3.5 m at 70 m/s at 1.0 s, from 60 m back), it is beside the waiting
+// turner before the conflict begins, but its lane change brought them together.
+TEST(ConflictAnalysis, AFollowerBehindOrBesideAWaitingTurnerByItsLaneChangeMakesNoSameDirectionTurn) {
+  for (const Trajectory& follower :
+       {track("f", kCar, lateral_move(-30, 0, 0, 12, 1.5, -2.0, 3.5), 6),
+        track("f", kCar, lateral_move(-60, 0, 0, 12, 1.0, -70.0, 3.5), 6)}) {
+    const ConflictAnalysis r = analyse_conflict(follower, waiting_right_turner());
+    EXPECT_NE(to_string(r.type), to_string(ConflictType::kSameDirectionTurn));
+  }
+}
+
+// A left-turner standing in the junction, yawed 8° into its turn, and a car coming up behind
+// it in its lane from 100 m back (0.4 m off its centre line) are a rear end: far behind, the
+// 8° put the follower 14 m "beside" the turner in the turner's own frame (seen in dense.yaml).
+TEST(ConflictAnalysis, AWaitingTurnersFollowerFarBehindInItsLaneIsARearEnd) {
+  const double yaw = -8 * kPi / 180;
+  const ConflictAnalysis r =
+      analyse_conflict(track("f", kCar, cruise(-100, 0.4, 0, 12.9), 8),
+                       track("t", kCar, cruise(0, 0, yaw, 0), 8), {}, {dir("s"), dir("l")});
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadStopped));
+  EXPECT_EQ(r.initiator, 1);  // the turner, the stopped lead
+}
+
+// A follower weaving 0.6 m within the lane of a lead standing 60 m ahead is in a rear end,
+// not a drift: it did not start beside the lead's path.
+TEST(ConflictAnalysis, WeavingInTheLeadsLaneIsNoDrift) {
+  const ConflictAnalysis r =
+      analyse_conflict(track("f", kCar, lateral_move(0, 0, 0, 15, 1.0, -0.5, 0.6), 6),
+                       track("l", kCar, cruise(60, 0, 0, 0), 6));
+  EXPECT_EQ(to_string(r.type), to_string(ConflictType::kRearEndLeadStopped));
 }
 
 TEST(ConflictAnalysis, OnsetIsFirstTtcBelowThreeSeconds) {
@@ -359,6 +579,95 @@ TEST(ConflictAnalysis, InferredPorBeforeResponderLogIsClamped) {
   const ConflictAnalysis result = analyse_conflict(follower, lead);
   EXPECT_EQ(result.type, ConflictType::kRearEndLeadDecelerating);
   EXPECT_DOUBLE_EQ(result.por, 2.5);
+}
+
+// ---------------------------------------------------------------------------------------
+// Right of way (right_of_way.h): the road context decides who initiates.
+
+RoadContext link(const std::string& dir, const std::string& state, bool at_crossing = false) {
+  return RoadContext{dir, state, at_crossing};
+}
+
+TEST(RightOfWay, RanksSumosLinkStates) {
+  for (const char* s : {"G", "M", "O"}) EXPECT_EQ(priority_rank(s), 2) << s;
+  for (const char* s : {"g", "m", "y", "o", "="}) EXPECT_EQ(priority_rank(s), 1) << s;
+  for (const char* s : {"r", "s", "u", "w"}) EXPECT_EQ(priority_rank(s), 0) << s;
+  for (const char* s : {"", "Gg", "Z", "-"}) EXPECT_FALSE(priority_rank(s)) << s;
+  EXPECT_EQ(right_of_way_violator({link("s", "G"), link("s", "r")}), 1);
+  EXPECT_EQ(right_of_way_violator({link("l", "g"), link("s", "G")}), 0);
+  EXPECT_FALSE(right_of_way_violator({link("s", "G"), link("s", "G")}));
+  EXPECT_FALSE(right_of_way_violator({link("s", "G"), std::nullopt}));
+}
+
+// The straight crossing of ClassifiesEachRecognisedScene: geometry alone makes the northbound
+// car, first into the other's path, the initiator (PoR 2.685 s).
+Case case_named(const std::string& name) {
+  for (const Case& c : recognised_cases()) {
+    if (c.name == name) return c;
+  }
+  ADD_FAILURE() << "no scene " << name;
+  return {};
+}
+
+Case crossing_case() { return case_named("straight_crossing_path"); }
+
+TEST(RightOfWay, TheAgentWithoutRightOfWayInitiatesACrossingAndOnRedItIsASignalViolation) {
+  const Case c = crossing_case();
+  ASSERT_EQ(c.type, ConflictType::kStraightCrossingPath);
+  // a = eastbound "e", b = northbound "n". The eastbound car must yield: it initiates, and
+  // the PoR is its own entry into the other's corridor less 1 s, (50 − 2.25 − 0.9) / 12 − 1.
+  const ConflictAnalysis yield = analyse_conflict(c.a, c.b, {}, {link("s", "g"), link("s", "G")});
+  EXPECT_EQ(yield.type, ConflictType::kStraightCrossingPath);
+  EXPECT_EQ(by_id(yield, c.a, c.b).id, "e");
+  EXPECT_NEAR(yield.por, (50 - 2.25 - 0.9) / 12 - 1.0, kCueTolerance);
+  const ConflictAnalysis red = analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("s", "G")});
+  EXPECT_EQ(red.type, ConflictType::kSignalViolation);
+  EXPECT_EQ(by_id(red, c.a, c.b).id, "e");
+  EXPECT_NEAR(red.por, yield.por, 1e-12);
+  // The same ranks, or one context unknown: geometry decides as without context.
+  for (const SceneContext& none : {SceneContext{link("s", "G"), link("s", "G")},
+                                   SceneContext{link("s", "r"), std::nullopt}}) {
+    const ConflictAnalysis plain = analyse_conflict(c.a, c.b, {}, none);
+    EXPECT_EQ(plain.type, ConflictType::kStraightCrossingPath);
+    EXPECT_EQ(by_id(plain, c.a, c.b).id, "n");
+  }
+  // What the caller gives wins over the right of way.
+  AnalysisOverrides given;
+  given.initiator = "n";
+  given.type = ConflictType::kStraightCrossingPath;
+  const ConflictAnalysis kept = analyse_conflict(c.a, c.b, given, {link("s", "r"), link("s", "G")});
+  EXPECT_EQ(kept.type, ConflictType::kStraightCrossingPath);
+  EXPECT_EQ(by_id(kept, c.a, c.b).id, "n");
+}
+
+TEST(RightOfWay, ARearEndAtARedLightKeepsTheLeadAsInitiator) {
+  const Case c = lead_decelerating_case();  // a = follower "f", b = lead "l"
+  const ConflictAnalysis r = analyse_conflict(c.a, c.b, {}, {link("s", "G"), link("s", "r")});
+  EXPECT_EQ(r.type, ConflictType::kRearEndLeadDecelerating);
+  EXPECT_EQ(by_id(r, c.a, c.b).id, "l");
+}
+
+TEST(RightOfWay, AVehicleNotYieldingToAPersonOnACrossingInitiatesACrosswalkConflict) {
+  const Case c = case_named("pedestrian_midblock");  // a = "car", b = "ped"
+  ASSERT_EQ(c.type, ConflictType::kPedestrianMidblock);
+  // The person on the crossing with its walk signal, the car turning right on 'g'.
+  const ConflictAnalysis turning =
+      analyse_conflict(c.a, c.b, {}, {link("r", "g"), link("", "G", true)});
+  EXPECT_EQ(turning.type, ConflictType::kPedestrianCrosswalkTurning);
+  EXPECT_EQ(by_id(turning, c.a, c.b).id, "car");
+  const ConflictAnalysis straight =
+      analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("", "G", true)});
+  EXPECT_EQ(straight.type, ConflictType::kPedestrianCrosswalkStraight);
+  EXPECT_EQ(by_id(straight, c.a, c.b).id, "car");
+  // A person stepping out against the red keeps the dart-out type and the initiator's role.
+  const ConflictAnalysis dart =
+      analyse_conflict(c.a, c.b, {}, {link("s", "G"), link("", "r", true)});
+  EXPECT_EQ(dart.type, ConflictType::kPedestrianMidblock);
+  EXPECT_EQ(by_id(dart, c.a, c.b).id, "ped");
+  // Away from a crossing the right of way does not decide a VRU conflict.
+  const ConflictAnalysis away = analyse_conflict(c.a, c.b, {}, {link("s", "r"), link("", "G")});
+  EXPECT_EQ(away.type, ConflictType::kPedestrianMidblock);
+  EXPECT_EQ(by_id(away, c.a, c.b).id, "ped");
 }
 
 }  // namespace
