@@ -296,6 +296,14 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
   score.nrm = windows.outcome(baselines[0], baseline_hits[0]);
   score.logged = windows.outcome(baselines[1], baseline_hits[1]);
   windows.share_logged(score.logged);
+  // The rollouts that have not reacted share that outcome, extended logs and all; but a
+  // contact past the end of either log is not one the logs show, so it is no logged
+  // collision (a SUMO run that ends as a conflict begins would otherwise log a crash that
+  // only the extension made).
+  if (score.logged.collision &&
+      score.logged.t_contact > std::min(conflict.initiator.t_end(), conflict.responder.t_end())) {
+    score.logged = RolloutOutcome{};
+  }
 
   double t02 = -1;
   if (response.kinematic_grid && score.nrm.collision) {

@@ -250,6 +250,26 @@ TEST(Scorer, TheInitiatorMovesOnPastItsLogsEnd) {
   }
 }
 
+// A contact that only the extension past a log's end makes is no logged collision: the same
+// lead logged for 2 s, the follower closing at 10 m/s and logged only to 2.5 s, meets it at
+// 3 s — the NRM (a counterfactual) still collides there, the logged outcome is none.
+TEST(Scorer, AContactPastTheEndOfALogIsNoLoggedCollision) {
+  const BehaviourModel model = grid_model(point(5.0), point(10.0), point(1.0));
+  const ConflictCase full = cruise_pair(20.0, 10.0, 30.0, 10.0);
+  ConflictCase cut = full;
+  cut.initiator.samples.resize(21);  // 0 to 2 s
+  cut.responder.samples.resize(26);  // 0 to 2.5 s
+  const ConflictScore a = score_conflict(full, model, {});
+  const ConflictScore b = score_conflict(cut, model, {});
+  ASSERT_TRUE(a.logged.collision);
+  EXPECT_NEAR(a.logged.t_contact, 3.0, 1e-6);
+  EXPECT_FALSE(b.logged.collision);
+  EXPECT_EQ(b.logged.level, Level::kNone);
+  ASSERT_TRUE(b.nrm.collision);
+  EXPECT_NEAR(b.nrm.t_contact, 3.0, 1e-6);
+  EXPECT_EQ(a.pmf.p, b.pmf.p);  // the rollouts are those of the whole logs
+}
+
 // Issue 10 item 2 through the scorer: a follower whose log already brakes at 9 m/s² from
 // the PoR on and stops 1 m short of a stopped lead; every drawn deceleration is softer. The
 // modelled humans hold the logged 9 m/s² and stop short as the logged one did — fc 0 (when
