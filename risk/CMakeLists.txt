@@ -33,6 +33,8 @@ add_library(fraccol_risk
   src/trajectory_store.cc
   src/scorer.cc
   src/aggregate.cc
+  src/model_variation.cc
+  src/sensitivity.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_model.cc
 )
 add_library(fraccol::risk ALIAS fraccol_risk)

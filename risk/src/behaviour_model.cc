@@ -304,28 +304,11 @@ std::vector<Reaction> joint_grid(const Pmf& timing, const Pmf& jerk, const Pmf& 
   return grid;
 }
 
-/// Mixture (1 − w)·attentive + w·(attentive delayed by each extra-delay bin), paper §3.2's
-/// residual inattentive population; w = 0 leaves the grid as it is.
+/// The grid mixed with the file's inattentive share; w = 0 leaves it as it is.
 std::vector<Reaction> with_inattention(std::vector<Reaction> attentive,
                                        const Inattention& inattention) {
-  const double w = inattention.weight;
-  if (w == 0) return attentive;
-  std::vector<Reaction> mixed;
-  mixed.reserve(attentive.size() * (inattention.extra_delay.values.size() + 1));
-  if (w < 1) {
-    for (Reaction r : attentive) {
-      r.weight *= 1 - w;
-      mixed.push_back(r);
-    }
-  }
-  for (std::size_t k = 0; k < inattention.extra_delay.values.size(); ++k) {
-    for (Reaction r : attentive) {
-      r.extra_delay = inattention.extra_delay.values[k];
-      r.weight *= w * inattention.extra_delay.probs[k];
-      mixed.push_back(r);
-    }
-  }
-  return mixed;
+  if (inattention.weight == 0) return attentive;
+  return inattentive_mixture(attentive, inattention.weight, inattention.extra_delay, false);
 }
 
 ResponseModel resolve(const Reader& reader, const GroupSpec& spec, AgentType type,
@@ -480,6 +463,7 @@ BehaviourModel parse_behaviour_model(const std::string& yaml, const std::string&
   const Field* inattentive_field = find(top, "inattentive");
   const Inattention mix =
       inattentive_field ? inattention(reader, *inattentive_field, default_bins) : Inattention{};
+  model.inattentive = {mix.weight, mix.extra_delay};
 
   const Field* responders = find(top, "responders");
   if (!responders) throw InputError(name, 0, "responders", "the model defines no responders");
@@ -494,6 +478,27 @@ BehaviourModel parse_behaviour_model(const std::string& yaml, const std::string&
     add_responders(reader, type, *parse_agent_type(type.key), default_bins, mix, model);
   }
   return model;
+}
+
+std::vector<Reaction> inattentive_mixture(const std::vector<Reaction>& attentive, double w,
+                                          const Pmf& extra_delay, bool all_blocks) {
+  std::vector<Reaction> mixed;
+  mixed.reserve(attentive.size() * (extra_delay.values.size() + 1));
+  if (w < 1 || all_blocks) {
+    for (Reaction r : attentive) {
+      r.weight *= 1 - w;
+      mixed.push_back(r);
+    }
+  }
+  if (w == 0 && !all_blocks) return mixed;
+  for (std::size_t k = 0; k < extra_delay.values.size(); ++k) {
+    for (Reaction r : attentive) {
+      r.extra_delay = extra_delay.values[k];
+      r.weight *= w * extra_delay.probs[k];
+      mixed.push_back(r);
+    }
+  }
+  return mixed;
 }
 
 BehaviourModel load_behaviour_model(const std::filesystem::path& file) {

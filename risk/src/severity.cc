@@ -126,15 +126,16 @@ CollisionSeverity assess_collision(const CollidingAgent& a, const CollidingAgent
   }
 
   out.vru = is_vulnerable(a.type) || is_vulnerable(b.type);
-  if (out.vru) {
-    out.level = vru_level(out.contact_speed, config.thresholds);
-    out.injury_risk = pedestrian_fatality_risk(out.contact_speed);
-  } else {
-    const double max_delta_v = std::max(out.delta_v[0], out.delta_v[1]);
-    out.level = vehicle_level(max_delta_v, config.thresholds);
-    out.injury_risk = occupant_mais3_risk(max_delta_v);
-  }
+  out.level = collision_level(out.vru, out.contact_speed, out.delta_v, config.thresholds);
+  out.injury_risk = out.vru ? pedestrian_fatality_risk(out.contact_speed)
+                            : occupant_mais3_risk(std::max(out.delta_v[0], out.delta_v[1]));
   return out;
+}
+
+Level collision_level(bool vru, double contact_speed, const std::array<double, 2>& delta_v,
+                      const SeverityThresholds& thresholds) {
+  return vru ? vru_level(contact_speed, thresholds)
+             : vehicle_level(std::max(delta_v[0], delta_v[1]), thresholds);
 }
 
 }  // namespace fraccol::risk

@@ -18,6 +18,7 @@ add_library(fraccol_cli
   src/export.cc
   src/verify.cc
   src/report.cc
+  src/sensitivity.cc
   src/benchmark.cc
 )
 add_library(fraccol::cli ALIAS fraccol_cli)

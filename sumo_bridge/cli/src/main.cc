@@ -16,6 +16,6 @@ int main(int argc, char** argv) {
                     {cli::add_score, cli::add_impact,
                      [&](CLI::App& app) { return cli::add_run(app, hand_over); },
                      cli::add_compare, cli::add_sweep, cli::add_merge, cli::add_export,
-                     cli::add_verify, cli::add_report,
+                     cli::add_verify, cli::add_report, cli::add_sensitivity,
                      [&](CLI::App& app) { return cli::add_benchmark(app, hand_over); }});
 }

@@ -455,4 +455,17 @@ std::optional<double> ranked_fc(const std::filesystem::path& file, int rank) {
   return std::nullopt;
 }
 
+Corpus open_corpus_in(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "corpus.sqlite";
+  if (!std::filesystem::is_regular_file(file)) {
+    throw risk::InputError(file.string(), 0, "",
+                           "no corpus: DIR must be a run directory with a corpus.sqlite");
+  }
+  try {
+    return Corpus(file, Corpus::Mode::kReadOnly);
+  } catch (const std::runtime_error& e) {
+    throw risk::InputError(file.string(), 0, "", e.what());
+  }
+}
+
 }  // namespace fraccol::sumo_bridge

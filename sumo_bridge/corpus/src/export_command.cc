@@ -75,18 +75,6 @@ std::vector<std::string> selected_runs(const std::vector<std::string>& all,
                        " (runs: " + (listed.empty() ? "none" : listed) + ")");
 }
 
-Corpus open_corpus(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) {
-    throw InputError(file.string(), 0, "",
-                     "no corpus: DIR must be a run directory with a " + std::string(kCorpusFile));
-  }
-  try {
-    return Corpus(file, Corpus::Mode::kReadOnly);
-  } catch (const std::runtime_error& e) {
-    throw InputError(file.string(), 0, "", e.what());
-  }
-}
-
 }  // namespace
 
 ConflictFilter parse_export_filter(const ExportArgs& args) {
@@ -103,7 +91,7 @@ std::size_t run_export(const ExportArgs& args) {
   const std::filesystem::path file = args.dir / kCorpusFile;
   require_not_an_input(args.scenes, "--scenes", {&file});
   require_not_an_input(args.meta, "--meta", {&file, &args.scenes});
-  const Corpus corpus = open_corpus(file);
+  const Corpus corpus = open_corpus_in(args.dir);
   const std::vector<std::string> all = run_ids(corpus);
   const std::vector<std::string> runs = selected_runs(all, args.run_id, file.string());
   const bool prefixed = !args.run_id && all.size() > 1;

@@ -20,11 +20,6 @@ namespace {
 
 using risk::InputError;
 
-risk::BehaviourModel load_model(const std::optional<std::filesystem::path>& file) {
-  return file ? risk::load_behaviour_model(*file)
-              : risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>");
-}
-
 // Index of the agent called `id` in the scene; InputError at the meta row otherwise.
 int agent_index(const risk::Scene& scene, const std::string& id, const std::string& meta_file,
                 std::size_t line, const char* field) {
@@ -92,6 +87,11 @@ void require_gt(const risk::Scene& scene, const risk::SceneMeta* meta, const std
 }
 
 }  // namespace
+
+risk::BehaviourModel load_model(const std::optional<std::filesystem::path>& file) {
+  return file ? risk::load_behaviour_model(*file)
+              : risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>");
+}
 
 void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
   const risk::BehaviourModel model = load_model(inputs.model);

@@ -36,13 +36,28 @@ struct ResponseModel {
   std::optional<std::vector<Reaction>> kinematic_grid;
 };
 
+/// The file's `inattentive` mixture, kept so that its share can be varied
+/// (model_variation.h): every grid above is already mixed with it.
+struct InattentiveMixture {
+  double weight = 0;  ///< the inattentive share w
+  Pmf extra_delay;    ///< seconds added to the reaction timing; empty when not given
+};
+
 struct BehaviourModel {
   std::map<std::pair<AgentType, ConflictGroup>, ResponseModel> responders;
   SeverityConfig severity;
+  InattentiveMixture inattentive;
 
   /// Model for a responder; throws InputError when the file defines nothing for its type.
   const ResponseModel& response(AgentType type, ConflictGroup group) const;
 };
+
+/// The inattentive mixture (1 − w)·attentive + w·(attentive delayed by each extra-delay bin),
+/// paper §3.2's residual inattentive population: the attentive block first, then one block
+/// per bin, weights multiplied. `all_blocks` keeps a component of weight zero (w = 0 or 1)
+/// as points of weight 0, so that every share gives the same layout.
+std::vector<Reaction> inattentive_mixture(const std::vector<Reaction>& attentive, double w,
+                                          const Pmf& extra_delay, bool all_blocks);
 
 /// Parses a model file; InputError names the file, line and key on any problem (unknown
 /// key, bad PMF, negative HRT, …).

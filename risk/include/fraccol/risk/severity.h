@@ -38,6 +38,12 @@ Level vehicle_level(double max_delta_v, const SeverityThresholds& thresholds);
 /// Level of a vehicle–VRU collision from the relative contact speed [m/s].
 Level vru_level(double contact_speed, const SeverityThresholds& thresholds);
 
+/// Level of a collision: by the VRU rule from the contact speed when `vru` (a pedestrian or
+/// cyclist is one of the two), else by the vehicle rule from the larger CG Δv. What
+/// assess_collision gives, and what re-levels a stored outcome under other thresholds.
+Level collision_level(bool vru, double contact_speed, const std::array<double, 2>& delta_v,
+                      const SeverityThresholds& thresholds);
+
 /// Optional continuous injury risk (beyond the paper's three levels), logistic curves:
 /// occupant MAIS3+ from Δv (Malliaris: z = −5.450 + 0.178·Δv_mph);
 /// pedestrian fatality from impact speed (Tefft 2013: z = −5.4065 + 0.13317·v_mph).

@@ -18,6 +18,7 @@ Subcommand add_merge(CLI::App& app);
 Subcommand add_export(CLI::App& app);
 Subcommand add_verify(CLI::App& app);
 Subcommand add_report(CLI::App& app);
+Subcommand add_sensitivity(CLI::App& app);
 
 using CarryOutRun = std::function<int(const sumo_bridge::RunArgs&)>;
 using CarryOutBenchmark = std::function<int(const sumo_bridge::BenchmarkArgs&)>;

@@ -60,6 +60,10 @@ class Corpus {
   std::unique_ptr<Writing> writing_;
 };
 
+/// The corpus.sqlite of a run, sweep or merge directory, opened read-only; risk::InputError
+/// naming the file when the directory has none or it is not a corpus of this schema.
+Corpus open_corpus_in(const std::filesystem::path& dir);
+
 /// A run found in more than one corpus given to merge_corpora, with identical rows.
 struct DuplicateRun {
   std::string run_id;

@@ -34,6 +34,9 @@ struct ScoreArgs : ScoreInputs {
   bool json = false;  ///< print the JSON summary on stdout
 };
 
+/// The model file, or the embedded default model when nullopt; InputError on a bad file.
+risk::BehaviourModel load_model(const std::optional<std::filesystem::path>& file);
+
 /// Called once per scene, in file order: the conflict as scored, its score and its meta row
 /// (nullptr when the meta file has none for it).
 using ScoredSceneVisitor = std::function<void(

@@ -1,0 +1,427 @@
+#include "fraccol/risk/model_variation.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "fraccol/risk/error.h"
+#include "fraccol/risk/message_text.h"
+#include "fraccol/risk/nearest_names.h"
+
+namespace fraccol::risk {
+namespace {
+
+constexpr int kMaxValues = 1000;
+
+constexpr std::array<ParameterInfo, 12> kParameters = {{
+    {ModelParameter::kHrtScale, "hrt_scale",
+     "every fixed-timing reaction time (hrt) x s, s > 0", Rescoring::kKernel},
+    {ModelParameter::kHrtShift, "hrt_shift",
+     "every fixed-timing reaction time (hrt) + s seconds (no HRT below 0)", Rescoring::kKernel},
+    {ModelParameter::kDecelScale, "decel_scale", "every steady deceleration x s, s > 0",
+     Rescoring::kKernel},
+    {ModelParameter::kJerkScale, "jerk_scale", "every brake jerk x s, s > 0",
+     Rescoring::kKernel},
+    {ModelParameter::kInattentiveShare, "inattentive_share",
+     "the inattentive mixture's weight w in [0, 1] (needs its extra_delay)",
+     Rescoring::kReweight},
+    {ModelParameter::kMarkkulaAlpha, "markkula_alpha",
+     "every Markkula-2016 alpha x s, s > 0 (timing: markkula2016 groups)", Rescoring::kKernel},
+    {ModelParameter::kRestitution, "restitution", "the impact's restitution e in [0, 1]",
+     Rescoring::kSeverity},
+    {ModelParameter::kMu, "mu", "the impact's friction limit mu >= 0 (the model's not null)",
+     Rescoring::kSeverity},
+    {ModelParameter::kL0Threshold, "l0_threshold",
+     "vehicle_l0_mph: larger delta-v at or above it is L0 (vehicles only)",
+     Rescoring::kReweight},
+    {ModelParameter::kL1Threshold, "l1_threshold",
+     "vehicle_l1_mph: larger delta-v at or above it is L1 (vehicles only)",
+     Rescoring::kReweight},
+    {ModelParameter::kVruL0Threshold, "vru_l0_threshold",
+     "vru_l0_mph: contact speed above it is L0 (pedestrians, cyclists)", Rescoring::kReweight},
+    {ModelParameter::kVruL1Threshold, "vru_l1_threshold",
+     "vru_l1_mph: contact speed at or above it is L1 (pedestrians, cyclists)",
+     Rescoring::kReweight},
+}};
+
+constexpr std::array<ConflictGroup, 5> kGroups = {
+    ConflictGroup::kRearEnd, ConflictGroup::kCutIn, ConflictGroup::kCrossing,
+    ConflictGroup::kOppositeDirection, ConflictGroup::kVru};
+
+[[noreturn]] void fail(const std::string& field, std::string_view text, const std::string& why) {
+  throw InputError("", 0, field, "'" + std::string(text) + "': " + why);
+}
+
+bool is_scale(ModelParameter p) {
+  return p == ModelParameter::kHrtScale || p == ModelParameter::kDecelScale ||
+         p == ModelParameter::kJerkScale || p == ModelParameter::kMarkkulaAlpha;
+}
+
+std::optional<double> parse_number(std::string_view text) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::vector<std::string_view> parameter_names() {
+  std::vector<std::string_view> names;
+  for (const ParameterInfo& p : kParameters) names.push_back(p.name);
+  return names;
+}
+
+ParameterScope parse_scope(std::string_view text, std::string_view whole,
+                           const std::string& field) {
+  ParameterScope scope;
+  const std::size_t slash = text.find('/');
+  const std::string_view type = text.substr(0, slash);
+  std::vector<std::string_view> types;
+  for (AgentType t : kAllAgentTypes) types.push_back(to_string(t));
+  if (type != "*") {
+    scope.responder = parse_agent_type(type);
+    if (!scope.responder) {
+      fail(field, whole,
+           "unknown agent type '" + std::string(type) + "' in the scope (allowed: " +
+               join_names(types) + ", or * for any)" + did_you_mean(type, types));
+    }
+  }
+  if (slash == std::string_view::npos) return scope;
+  const std::string_view group = text.substr(slash + 1);
+  std::vector<std::string_view> groups;
+  for (ConflictGroup g : kGroups) groups.push_back(to_string(g));
+  if (group != "*") {
+    scope.group = parse_conflict_group(group);
+    if (!scope.group) {
+      fail(field, whole,
+           "unknown conflict group '" + std::string(group) + "' in the scope (allowed: " +
+               join_names(groups) + ", or * for any)" + did_you_mean(group, groups));
+    }
+  }
+  if (!scope.responder && !scope.group) fail(field, whole, "the scope */* is all: leave it out");
+  return scope;
+}
+
+// The range any model allows ("" inside it).
+std::string outside_range(ModelParameter p, double v) {
+  if (is_scale(p) && !(v > 0)) return "a scale must be > 0";
+  switch (p) {
+    case ModelParameter::kInattentiveShare:
+    case ModelParameter::kRestitution:
+      if (v < 0 || v > 1) return "must lie in [0, 1]";
+      break;
+    case ModelParameter::kMu:
+      if (v < 0) return "must be >= 0";
+      break;
+    case ModelParameter::kL0Threshold:
+    case ModelParameter::kL1Threshold:
+    case ModelParameter::kVruL0Threshold:
+    case ModelParameter::kVruL1Threshold:
+      if (!(v > 0)) return "a threshold must be > 0 mph";
+      break;
+    default:
+      break;
+  }
+  return "";
+}
+
+template <typename F>
+void for_each_grid(BehaviourModel& model, F&& f) {
+  for (auto& [key, response] : model.responders) {
+    f(response.grid, false);
+    if (response.kinematic_grid) f(*response.kinematic_grid, true);
+  }
+}
+
+// The attentive part of a grid of the model (README "Behaviour model YAML": the mixture is
+// (1 − w)·attentive + w·(attentive delayed by each extra-delay bin), attentive block first).
+std::vector<Reaction> attentive_part(const BehaviourModel& model, const std::vector<Reaction>& grid) {
+  const double w = model.inattentive.weight;
+  if (w == 0) return grid;
+  const Pmf& extra = model.inattentive.extra_delay;
+  const std::size_t blocks = extra.values.size() + (w < 1 ? 1 : 0);
+  const std::size_t n = grid.size() / blocks;
+  if (w < 1) {
+    std::vector<Reaction> attentive(grid.begin(), grid.begin() + static_cast<std::ptrdiff_t>(n));
+    for (Reaction& r : attentive) r.weight /= 1 - w;
+    return attentive;
+  }
+  // Only delayed blocks: undo the one of largest probability.
+  const std::size_t k = static_cast<std::size_t>(
+      std::max_element(extra.probs.begin(), extra.probs.end()) - extra.probs.begin());
+  std::vector<Reaction> attentive(grid.begin() + static_cast<std::ptrdiff_t>(k * n),
+                                  grid.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+  for (Reaction& r : attentive) {
+    r.extra_delay = 0;
+    r.weight /= w * extra.probs[k];
+  }
+  return attentive;
+}
+
+// The smallest fixed-timing HRT of the responders in scope.
+double smallest_hrt(const BehaviourModel& model, const ParameterScope& scope) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& [key, response] : model.responders) {
+    const bool in_scope = (!scope.responder || *scope.responder == key.first) &&
+                          (!scope.group || *scope.group == key.second);
+    if (!in_scope) continue;
+    for (const Reaction& r : response.grid) least = std::min(least, r.timing);
+  }
+  return least;
+}
+
+}  // namespace
+
+std::string_view to_string(Rescoring rescoring) {
+  switch (rescoring) {
+    case Rescoring::kReweight:
+      return "reweight";
+    case Rescoring::kSeverity:
+      return "severity";
+    case Rescoring::kKernel:
+      return "kernel";
+  }
+  return "?";
+}
+
+std::span<const ParameterInfo> model_parameters() { return kParameters; }
+
+const ParameterInfo& parameter_info(ModelParameter parameter) {
+  return kParameters[static_cast<std::size_t>(parameter)];
+}
+
+bool ParameterScope::covers(AgentType responder_type, ConflictGroup conflict_group) const {
+  return (!responder || *responder == responder_type) && (!group || *group == conflict_group);
+}
+
+std::string ParameterScope::text() const {
+  if (!responder && !group) return "all";
+  const std::string type = responder ? std::string(to_string(*responder)) : "*";
+  return group ? type + "/" + std::string(to_string(*group)) : type;
+}
+
+std::vector<double> Variation::values() const {
+  std::vector<double> v;
+  for (int i = 0; i + 1 < count; ++i) v.push_back(lo + (hi - lo) * i / (count - 1));
+  v.push_back(hi);
+  return v;
+}
+
+Variation parse_variation(std::string_view text, const std::string& field) {
+  Variation v;
+  v.text = std::string(text);
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos) {
+    fail(field, text, "expected PARAM=LO:HI:N or PARAM@TYPE/GROUP=LO:HI:N");
+  }
+  const std::string_view target = text.substr(0, eq);
+  const std::size_t at = target.find('@');
+  const std::string_view name = target.substr(0, at);
+  const std::vector<std::string_view> names = parameter_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    fail(field, text,
+         "unknown parameter '" + std::string(name) + "' (allowed: " + join_names(names) + ")" +
+             did_you_mean(name, names));
+  }
+  v.parameter = kParameters[static_cast<std::size_t>(it - names.begin())].parameter;
+  if (at != std::string_view::npos) v.scope = parse_scope(target.substr(at + 1), text, field);
+
+  std::string_view range = text.substr(eq + 1);
+  std::array<std::string_view, 3> parts;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t colon = range.find(':');
+    if ((i < 2) == (colon == std::string_view::npos)) {
+      fail(field, text, "expected LO:HI:N after '=' (e.g. 0.8:1.2:5)");
+    }
+    parts[i] = range.substr(0, colon);
+    range = i < 2 ? range.substr(colon + 1) : std::string_view();
+  }
+  const std::optional<double> lo = parse_number(parts[0]), hi = parse_number(parts[1]);
+  if (!lo) fail(field, text, "LO '" + std::string(parts[0]) + "' is not a number");
+  if (!hi) fail(field, text, "HI '" + std::string(parts[1]) + "' is not a number");
+  int count = 0;
+  const auto [end, ec] = std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), count);
+  if (ec != std::errc() || end != parts[2].data() + parts[2].size()) {
+    fail(field, text, "N '" + std::string(parts[2]) + "' is not a whole number");
+  }
+  if (!(*lo < *hi)) {
+    fail(field, text, "LO " + number_text(*lo) + " must be below HI " + number_text(*hi));
+  }
+  if (count < 2 || count > kMaxValues) {
+    fail(field, text, "N " + std::to_string(count) + " must be at least 2 and at most " +
+                          std::to_string(kMaxValues));
+  }
+  v.lo = *lo;
+  v.hi = *hi;
+  v.count = count;
+  for (double end_value : {v.lo, v.hi}) {
+    const std::string why = outside_range(v.parameter, end_value);
+    if (!why.empty()) fail(field, text, std::string(name) + " " + number_text(end_value) + ": " + why);
+  }
+  return v;
+}
+
+double model_value(const BehaviourModel& model, const Variation& variation,
+                   const std::string& field) {
+  const SeverityThresholds& t = model.severity.thresholds;
+  switch (variation.parameter) {
+    case ModelParameter::kHrtShift:
+      return 0;
+    case ModelParameter::kInattentiveShare:
+      return model.inattentive.weight;
+    case ModelParameter::kRestitution:
+      return model.severity.restitution;
+    case ModelParameter::kMu:
+      if (!model.severity.mu) {
+        fail(field, variation.text,
+             "the model's mu is null (common tangential velocity), which has no value to vary "
+             "around; give the model a mu");
+      }
+      return *model.severity.mu;
+    case ModelParameter::kL0Threshold:
+      return t.vehicle_l0_mph;
+    case ModelParameter::kL1Threshold:
+      return t.vehicle_l1_mph;
+    case ModelParameter::kVruL0Threshold:
+      return t.vru_l0_mph;
+    case ModelParameter::kVruL1Threshold:
+      return t.vru_l1_mph;
+    default:
+      return 1;  // the scales
+  }
+}
+
+std::string inadmissible(const BehaviourModel& model, ModelParameter parameter,
+                         const ParameterScope& scope, double value) {
+  if (std::string why = outside_range(parameter, value); !why.empty()) return why;
+  const SeverityThresholds& t = model.severity.thresholds;
+  switch (parameter) {
+    case ModelParameter::kHrtShift: {
+      const double least = smallest_hrt(model, scope);
+      if (std::isfinite(least) && least + value < 0) {
+        return "makes the model's smallest HRT (" + number_text(least) + " s) negative";
+      }
+      return "";
+    }
+    case ModelParameter::kInattentiveShare:
+      if (model.inattentive.extra_delay.values.empty()) {
+        return "the model's inattentive mixture has no extra_delay distribution to weigh";
+      }
+      return "";
+    case ModelParameter::kL0Threshold:
+      return value > t.vehicle_l1_mph
+                 ? ""
+                 : "must stay above the model's vehicle_l1_mph " + number_text(t.vehicle_l1_mph);
+    case ModelParameter::kL1Threshold:
+      return value < t.vehicle_l0_mph
+                 ? ""
+                 : "must stay below the model's vehicle_l0_mph " + number_text(t.vehicle_l0_mph);
+    case ModelParameter::kVruL0Threshold:
+      return value >= t.vru_l1_mph
+                 ? ""
+                 : "must not fall below the model's vru_l1_mph " + number_text(t.vru_l1_mph);
+    case ModelParameter::kVruL1Threshold:
+      return value <= t.vru_l0_mph
+                 ? ""
+                 : "must not exceed the model's vru_l0_mph " + number_text(t.vru_l0_mph);
+    default:
+      return "";
+  }
+}
+
+void check_variation(const BehaviourModel& model, const Variation& variation,
+                     const std::string& field) {
+  model_value(model, variation, field);
+  const std::string_view name = parameter_info(variation.parameter).name;
+  for (double value : {variation.lo, variation.hi}) {
+    const std::string why = inadmissible(model, variation.parameter, variation.scope, value);
+    if (!why.empty()) {
+      fail(field, variation.text, std::string(name) + " " + number_text(value) + " " + why);
+    }
+  }
+}
+
+BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value) {
+  BehaviourModel out = model;
+  SeverityConfig& severity = out.severity;
+  switch (parameter) {
+    case ModelParameter::kHrtScale:
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+        if (!kinematic) for (Reaction& r : grid) r.timing *= value;
+      });
+      break;
+    case ModelParameter::kHrtShift:
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+        if (!kinematic) for (Reaction& r : grid) r.timing += value;
+      });
+      break;
+    case ModelParameter::kMarkkulaAlpha:
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+        if (kinematic) for (Reaction& r : grid) r.timing *= value;
+      });
+      break;
+    case ModelParameter::kDecelScale:
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+        for (Reaction& r : grid) r.decel *= value;
+      });
+      break;
+    case ModelParameter::kJerkScale:
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+        for (Reaction& r : grid) r.jerk *= value;
+      });
+      break;
+    case ModelParameter::kInattentiveShare:
+      if (value == model.inattentive.weight) break;
+      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+        grid = inattentive_mixture(attentive_part(model, grid), value, model.inattentive.extra_delay, false);
+      });
+      out.inattentive.weight = value;
+      break;
+    case ModelParameter::kRestitution:
+      severity.restitution = value;
+      break;
+    case ModelParameter::kMu:
+      severity.mu = value;
+      break;
+    case ModelParameter::kL0Threshold:
+      severity.thresholds.vehicle_l0_mph = value;
+      break;
+    case ModelParameter::kL1Threshold:
+      severity.thresholds.vehicle_l1_mph = value;
+      break;
+    case ModelParameter::kVruL0Threshold:
+      severity.thresholds.vru_l0_mph = value;
+      break;
+    case ModelParameter::kVruL1Threshold:
+      severity.thresholds.vru_l1_mph = value;
+      break;
+  }
+  return out;
+}
+
+BehaviourModel inattentive_carrier(const BehaviourModel& model) {
+  const double w = model.inattentive.weight;
+  if (w > 0 && w < 1) return model;
+  BehaviourModel out = model;
+  for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+    grid = inattentive_mixture(attentive_part(model, grid), 0.5, model.inattentive.extra_delay, true);
+  });
+  out.inattentive.weight = 0.5;
+  return out;
+}
+
+std::vector<double> mixture_weights(const BehaviourModel& model, const std::vector<Reaction>& grid,
+                                    double w) {
+  const std::vector<Reaction> mixed =
+      inattentive_mixture(attentive_part(model, grid), w, model.inattentive.extra_delay, true);
+  std::vector<double> weights;
+  weights.reserve(mixed.size());
+  for (const Reaction& r : mixed) weights.push_back(r.weight);
+  return weights;
+}
+
+}  // namespace fraccol::risk
