@@ -1,0 +1,307 @@
+// Sensitivity sweeps (risk/sensitivity.h, model_variation.h): hand-worked numbers, the
+// reweighting against full re-scoring bit for bit, the model's own values against the plain
+// score, and the monotonicity physics asks for.
+#include "fraccol/risk/sensitivity.h"
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "fraccol/risk/aggregate.h"
+#include "fraccol/risk/error.h"
+#include "scene_builders.h"
+
+namespace fraccol::risk {
+namespace {
+
+// Scorer.ReproducesAHandWorkedRearEnd's scene: follower at 20 m/s, lead stopped 55 m ahead,
+// PoR 0. HRT 0.5 s stops short; HRT 2.0 s hits at 12.65 m/s, Δv 6.96 m/s = 15.6 mph (L1);
+// an inattentive extra 3 s (HRT 3.5 s or 5 s) hits unbraked at 20 m/s, Δv 11 m/s = 24.6 mph
+// (L0).
+ConflictCase worked_rear_end() {
+  test::RearEndSpec spec;
+  spec.lead_speed = 0.0;
+  spec.gap = 55.0;
+  spec.t_brake = 0.0;
+  return test::rear_end(spec);
+}
+
+const char* kWorkedModel = R"(
+inattentive: {weight: 0.0, extra_delay: {values: [3.0], probs: [1.0]}}
+responders:
+  passenger:
+    default:
+      hrt: {values: [0.5, 2.0], probs: [0.5, 0.5]}
+      jerk: {values: [10000], probs: [1.0]}
+      decel: {values: [8.0], probs: [1.0]}
+)";
+
+// A fixed-timing model for every type (no Markkula timing, so HRT moves every rear-end).
+std::string fixed_model(double inattentive_share) {
+  const std::string group = R"(
+    default:
+      hrt: {lognormal: [0.0, 0.4], clip: [0.3, 3.0], bins: 6}
+      jerk: {values: [6.0, 15.0], probs: [0.4, 0.6]}
+      decel: {normal: [6.0, 1.5], clip: [3.0, 9.0], bins: 4}
+)";
+  return "inattentive: {weight: " + std::to_string(inattentive_share) +
+         ", extra_delay: {lognormal: [-0.24, 0.5], clip: [0.1, 3.0], bins: 3}}\n"
+         "responders:\n  passenger:" + group + "  pedestrian:" + group + "  bicycle:" + group;
+}
+
+Variation vary(const std::string& text) { return parse_variation(text); }
+
+SweepTotals sweep_one(const BehaviourModel& model, const std::vector<ConflictCase>& conflicts,
+                      const std::string& text, std::vector<VariationResult>* results = nullptr,
+                      bool reweight = true) {
+  SensitivityOptions options;
+  options.reweight = reweight;
+  SensitivitySweep sweep(model, {vary(text)}, options);
+  for (const ConflictCase& c : conflicts) sweep.add(c, score_conflict(c, model, options.score, true));
+  if (results) *results = sweep.results();
+  return sweep.base();
+}
+
+// Rear-ends, crossings (some with a pedestrian or cyclist) and random scenes.
+std::vector<ConflictCase> mixed_conflicts() {
+  std::vector<ConflictCase> out;
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 8; ++i) {
+    test::RearEndSpec r;
+    r.speed = 12 + 14 * u(rng);
+    r.lead_speed = r.speed * u(rng);
+    r.gap = 8 + 30 * u(rng);
+    r.lead_decel = 3 + 6 * u(rng);
+    out.push_back(test::rear_end(r));
+  }
+  for (int i = 0; i < 6; ++i) {
+    test::CrossingSpec c;
+    c.speed = 8 + 10 * u(rng);
+    c.offset = -0.8 + 1.6 * u(rng);
+    c.distance = 25 + 30 * u(rng);
+    ConflictCase conflict = test::crossing(c);
+    if (i % 3 == 1) {  // a pedestrian crossing in front of the car
+      conflict.initiator.type = AgentType::kPedestrian;
+      conflict.initiator.length = conflict.initiator.width = 0.6;
+      conflict.type = ConflictType::kPedestrianMidblock;
+    } else if (i % 3 == 2) {  // a car responding to a cyclist
+      conflict.initiator.type = AgentType::kBicycle;
+      conflict.initiator.length = 1.8;
+      conflict.initiator.width = 0.6;
+    }
+    out.push_back(conflict);
+  }
+  for (int i = 0; i < 6; ++i) out.push_back(test::random_scene(rng));
+  return out;
+}
+
+void expect_same(const SweepTotals& a, const SweepTotals& b, const std::string& what) {
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(a.fc.by_level[i], b.fc.by_level[i]) << what << " level " << i;
+  EXPECT_EQ(a.unresolved, b.unresolved) << what;
+  EXPECT_EQ(a.injury_risk, b.injury_risk) << what;
+}
+
+TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
+  // fc(w) = (1 − w)·0.5 + w·1, P(L0) = w, P(L1) = (1 − w)·0.5.
+  const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");
+  std::vector<VariationResult> r;
+  sweep_one(model, {worked_rear_end()}, "inattentive_share=0:1:5", &r);
+  ASSERT_EQ(r[0].points.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double w = 0.25 * static_cast<double>(i);
+    EXPECT_NEAR(r[0].points[i].totals.fc.total(), 0.5 + 0.5 * w, 1e-12) << w;
+    EXPECT_NEAR(r[0].points[i].totals.fc[Level::kL0], w, 1e-12) << w;
+    EXPECT_NEAR(r[0].points[i].totals.fc[Level::kL1], 0.5 * (1 - w), 1e-12) << w;
+  }
+  EXPECT_TRUE(r[0].points[0].model_value);
+  EXPECT_TRUE(r[0].reweighted);
+  // At w0 = 0 the probe below is not admissible: a forward difference, slope 0.5, and no
+  // elasticity (v0 = 0).
+  const Elasticity e = elasticity(r[0], sweep_one(model, {worked_rear_end()}, "hrt_scale=1:2:2"), 3);
+  ASSERT_TRUE(e.slope);
+  EXPECT_NEAR(*e.slope, 0.5, 1e-12);
+  EXPECT_FALSE(e.central);
+  EXPECT_FALSE(e.elasticity);
+  EXPECT_NEAR(swing(r[0], 3), 0.5, 1e-12);
+}
+
+TEST(Sensitivity, ElasticityIsTheCentralDifferenceAtTheModelsShare) {
+  // Model share 0.2: F = 0.5 + 0.5·w = 0.6, dF/dw = 0.5, elasticity 0.5·0.2/0.6 = 1/6.
+  std::string yaml = kWorkedModel;
+  yaml.replace(yaml.find("weight: 0.0"), 11, "weight: 0.2");
+  const BehaviourModel model = parse_behaviour_model(yaml, "worked.yaml");
+  std::vector<VariationResult> r;
+  const SweepTotals base = sweep_one(model, {worked_rear_end()}, "inattentive_share=0:1:3", &r);
+  EXPECT_NEAR(base.fc.total(), 0.6, 1e-12);
+  EXPECT_NEAR(r[0].below.value, 0.19, 1e-15);
+  EXPECT_NEAR(r[0].above.value, 0.21, 1e-15);
+  const Elasticity e = elasticity(r[0], base, 3);
+  EXPECT_TRUE(e.central);
+  EXPECT_NEAR(*e.slope, 0.5, 1e-9);
+  EXPECT_NEAR(*e.elasticity, 1.0 / 6.0, 1e-9);
+}
+
+TEST(Sensitivity, ThresholdsReLevelTheStoredDeltaV) {
+  // The L1 rollout's Δv is 15.6 mph: L0 under an L0 threshold of 10 or 15 mph, L1 at 20;
+  // L2 under an L1 threshold of 16 mph or more.
+  const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");
+  std::vector<VariationResult> r;
+  sweep_one(model, {worked_rear_end()}, "l0_threshold=10:20:3", &r);
+  EXPECT_NEAR(r[0].points[0].totals.fc[Level::kL0], 0.5, 1e-12);
+  EXPECT_NEAR(r[0].points[1].totals.fc[Level::kL0], 0.5, 1e-12);
+  EXPECT_NEAR(r[0].points[2].totals.fc[Level::kL0], 0.0, 1e-12);
+  EXPECT_NEAR(r[0].points[2].totals.fc[Level::kL1], 0.5, 1e-12);
+  sweep_one(model, {worked_rear_end()}, "l1_threshold=14:18:3", &r);
+  EXPECT_NEAR(r[0].points[0].totals.fc[Level::kL1], 0.5, 1e-12);
+  EXPECT_NEAR(r[0].points[1].totals.fc[Level::kL2], 0.5, 1e-12);
+  EXPECT_NEAR(r[0].points[2].totals.fc[Level::kL2], 0.5, 1e-12);
+  EXPECT_EQ(swing(r[0], 3), 0.0);  // thresholds move probability between levels only
+}
+
+TEST(Sensitivity, ReweightingEqualsFullRescoringForEveryWeightOnlyChange) {
+  const std::vector<ConflictCase> conflicts = mixed_conflicts();
+  const std::vector<std::string> texts = {
+      "inattentive_share=0:1:6",         "inattentive_share@passenger=0.1:0.9:3",
+      "l0_threshold=8:30:7",             "l1_threshold=2:18:5",
+      "vru_l0_threshold=6:30:5",         "vru_l1_threshold=1:14:5",
+      "l0_threshold@*/rear_end=10:25:4"};
+  for (double share : {0.0, 0.3, 1.0}) {
+    const BehaviourModel model = parse_behaviour_model(fixed_model(share), "fixed.yaml");
+    for (const std::string& text : texts) {
+      std::vector<VariationResult> reweighted, full;
+      sweep_one(model, conflicts, text, &reweighted, true);
+      sweep_one(model, conflicts, text, &full, false);
+      ASSERT_TRUE(reweighted[0].reweighted) << text;
+      ASSERT_FALSE(full[0].reweighted) << text;
+      for (std::size_t i = 0; i < full[0].points.size(); ++i) {
+        expect_same(reweighted[0].points[i].totals, full[0].points[i].totals,
+                    text + " share " + std::to_string(share) + " point " + std::to_string(i));
+      }
+      expect_same(reweighted[0].below.totals, full[0].below.totals, text + " below");
+      expect_same(reweighted[0].above.totals, full[0].above.totals, text + " above");
+    }
+  }
+}
+
+TEST(Sensitivity, TheShareRebuildsTheGridAsTheModelFileDoes) {
+  // varied_model(share w) against the file with weight w: the same points; weights the same
+  // from a file at share 0 (exactly) and within rounding from one at 0.3.
+  for (double from : {0.0, 0.3}) {
+    const BehaviourModel model = parse_behaviour_model(fixed_model(from), "a.yaml");
+    const BehaviourModel file = parse_behaviour_model(fixed_model(0.6), "b.yaml");
+    const BehaviourModel varied = varied_model(model, ModelParameter::kInattentiveShare, 0.6);
+    const auto& a = varied.responders.at({AgentType::kPassenger, ConflictGroup::kCrossing}).grid;
+    const auto& b = file.responders.at({AgentType::kPassenger, ConflictGroup::kCrossing}).grid;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].timing, b[i].timing);
+      EXPECT_EQ(a[i].extra_delay, b[i].extra_delay);
+      if (from == 0.0) EXPECT_EQ(a[i].weight, b[i].weight);
+      EXPECT_NEAR(a[i].weight, b[i].weight, 1e-15);
+    }
+  }
+}
+
+TEST(Sensitivity, EverySweepHoldsThePlainScoreAtTheModelsValues) {
+  const std::vector<ConflictCase> conflicts = mixed_conflicts();
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  ScoreTotals plain;
+  for (const ConflictCase& c : conflicts) plain.add(score_conflict(c, model, {}), std::nullopt);
+  // Every parameter, each range holding the model's value (inexactly: 0.7 + 0.3·i/… and
+  // the like, snapped to it).
+  const std::vector<std::string> texts = {
+      "hrt_scale=0.7:1.3:7",      "hrt_shift=-0.1:0.1:3",     "decel_scale=0.4:1.3:10",
+      "jerk_scale=0.1:1.3:5",     "inattentive_share=0:0.3:4", "markkula_alpha=0.7:1.3:3",
+      "restitution=0.0:0.3:4",    "mu=0.2:0.8:3",              "l0_threshold=14:26:7",
+      "l1_threshold=3:9:7",       "vru_l0_threshold=10:20:3",  "vru_l1_threshold=2:8:7",
+      "hrt_scale@passenger/crossing=0.1:1.9:19"};
+  for (const std::string& text : texts) {
+    std::vector<VariationResult> r;
+    const SweepTotals base = sweep_one(model, conflicts, text, &r);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(base.fc.by_level[i], plain.fractional.by_level[i]);
+    int at_model = 0;
+    for (const SweepPoint& p : r[0].points) {
+      if (!p.model_value) continue;
+      ++at_model;
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(p.totals.fc.by_level[i], plain.fractional.by_level[i]) << text;
+      }
+      EXPECT_EQ(p.totals.unresolved, plain.unresolved) << text;
+    }
+    EXPECT_EQ(at_model, 1) << text;
+  }
+}
+
+// Rear-ends with a lead braking to a stop or stopped, the follower at constant speed.
+std::vector<ConflictCase> rear_end_set() {
+  std::vector<ConflictCase> out;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 30; ++i) {
+    test::RearEndSpec r;
+    r.speed = 10 + 20 * u(rng);
+    r.lead_speed = r.speed * u(rng);
+    r.gap = 5 + 40 * u(rng);
+    r.lead_decel = 2 + 7 * u(rng);
+    r.t_brake = 0.5 + u(rng);
+    out.push_back(test::rear_end(r));
+  }
+  return out;
+}
+
+std::vector<double> sums(const VariationResult& r, std::size_t which) {
+  std::vector<double> out;
+  for (const SweepPoint& p : r.points) out.push_back(level_total(p.totals, which));
+  return out;
+}
+
+TEST(Sensitivity, ASlowerReactionNeverLowersTheRearEndSum) {
+  const BehaviourModel model = parse_behaviour_model(fixed_model(0.0), "fixed.yaml");
+  for (const std::string text : {"hrt_scale=0.25:2.5:10", "hrt_shift=-0.3:1.5:10"}) {
+    std::vector<VariationResult> r;
+    sweep_one(model, rear_end_set(), text, &r);
+    const std::vector<double> fc = sums(r[0], 3);
+    for (std::size_t i = 1; i < fc.size(); ++i) EXPECT_GE(fc[i], fc[i - 1]) << text << " " << i;
+    EXPECT_GT(fc.back(), fc.front()) << text;  // and it does move
+  }
+}
+
+TEST(Sensitivity, AHarderSteadyDecelerationNeverRaisesTheRearEndSum) {
+  const BehaviourModel model = parse_behaviour_model(fixed_model(0.0), "fixed.yaml");
+  std::vector<VariationResult> r;
+  sweep_one(model, rear_end_set(), "decel_scale=0.3:1.6:12", &r);
+  const std::vector<double> fc = sums(r[0], 3);
+  for (std::size_t i = 1; i < fc.size(); ++i) EXPECT_LE(fc[i], fc[i - 1]) << i;
+  EXPECT_LT(fc.back(), fc.front());
+}
+
+TEST(Sensitivity, ALowerL0ThresholdNeverLowersTheL0Sum) {
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  std::vector<ConflictCase> conflicts = rear_end_set();
+  for (const ConflictCase& c : mixed_conflicts()) conflicts.push_back(c);
+  for (const std::string text : {"l0_threshold=7:40:12", "vru_l0_threshold=5.5:40:12"}) {
+    std::vector<VariationResult> r;
+    sweep_one(model, conflicts, text, &r);
+    const std::vector<double> l0 = sums(r[0], 0);
+    for (std::size_t i = 1; i < l0.size(); ++i) EXPECT_LE(l0[i], l0[i - 1]) << text << " " << i;
+    EXPECT_LT(l0.back(), l0.front()) << text;
+  }
+}
+
+TEST(Sensitivity, AScopeLeavesOtherConflictsAtTheModel) {
+  // Only the pedestrian conflicts' responders are passengers in group vru: a scope on
+  // bicycle responders covers none of them and changes nothing.
+  const BehaviourModel model = parse_behaviour_model(fixed_model(0.0), "fixed.yaml");
+  std::vector<VariationResult> r;
+  const SweepTotals base = sweep_one(model, mixed_conflicts(), "decel_scale@bicycle=0.5:1.5:3", &r);
+  EXPECT_EQ(r[0].conflicts_in_scope, 0u);
+  for (const SweepPoint& p : r[0].points) expect_same(p.totals, base, "out of scope");
+  sweep_one(model, mixed_conflicts(), "decel_scale@passenger/vru=0.5:1.5:3", &r);
+  EXPECT_EQ(r[0].conflicts_in_scope, 2u);
+}
+
+}  // namespace
+}  // namespace fraccol::risk
