@@ -39,7 +39,7 @@ using fraccol::test::slurp;
 
 const std::vector<std::string> kSubcommands = {"run",    "score",  "impact", "compare",
                                                "sweep",  "merge",  "export", "verify",
-                                               "report", "benchmark"};
+                                               "report", "benchmark", "sensitivity"};
 
 // The long flags a --help lists in its Options: section (the first column of each option
 // line, e.g. "  -h,--help   Print ..."), without --help.

@@ -1,0 +1,204 @@
+// `fraccol sensitivity` end to end: on the example scenes and on a corpus (real SQLite,
+// written from the same scenes), the model's own values reproduce `fraccol score`'s sums;
+// --no-reweight gives the same numbers; every bad --vary exits 2 naming the flag and the
+// value, leaving nothing behind.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "fraccol/corpus/conflict_record.h"
+#include "fraccol/corpus/corpus.h"
+#include "fraccol/offline/score_command.h"
+#include "fraccol_process.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fraccol::test::run_fraccol;
+using fraccol::test::slurp;
+using nlohmann::json;
+
+const std::string kExamples = std::string(FRACCOL_SOURCE_DIR) + "/scenarios/examples/";
+const std::string kScenes = "--scenes " + kExamples + "scenes.csv --meta " + kExamples + "meta.csv";
+
+class SensitivityCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fraccol_sensitivity_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  int run(const std::string& args) { return run_fraccol(args, dir_); }
+  std::string err() const { return slurp(dir_ / "stderr.txt"); }
+  json out_json(const std::string& name) const {
+    return json::parse(slurp(dir_ / name / "sensitivity.json"));
+  }
+
+  // `--vary TEXT` is refused with exit 2, naming --vary, the text and `why`; no output.
+  void expect_bad_vary(const std::string& text, const std::string& why) {
+    EXPECT_EQ(run("sensitivity " + kScenes + " --vary hrt_scale=0.9:1.1:3 --vary '" + text +
+                  "' --out " + (dir_ / "out").string()),
+              2)
+        << text;
+    EXPECT_NE(err().find("field '--vary'"), std::string::npos) << err();
+    EXPECT_NE(err().find("'" + text + "'"), std::string::npos) << err();
+    EXPECT_NE(err().find(why), std::string::npos) << err();
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << text;
+  }
+
+  // A run directory whose corpus holds the example scenes as scored by the default model.
+  fs::path corpus_dir() {
+    const fs::path run = dir_ / "run";
+    fs::create_directories(run);
+    namespace sb = fraccol::sumo_bridge;
+    sb::ScoreInputs inputs;
+    inputs.scenes = kExamples + "scenes.csv";
+    inputs.meta = kExamples + "meta.csv";
+    std::vector<sb::ConflictRecord> records;
+    sb::score_scenes(inputs, [&](const fraccol::risk::ConflictCase& c,
+                                 const fraccol::risk::ConflictScore& s,
+                                 const fraccol::risk::SceneMeta*) {
+      sb::ConflictRecord r;
+      r.scene_id = c.scene_id;
+      r.conflict = c;
+      r.score = s;
+      records.push_back(r);
+    });
+    sb::RunInfo info;
+    info.run_id = "examples-s1";
+    info.scenario = "examples";
+    info.complete = true;
+    sb::Corpus(run / "corpus.sqlite").add_run(info, records);
+    return run;
+  }
+
+  fs::path dir_;
+};
+
+const std::string kVaries =
+    " --vary hrt_scale=0.8:1.2:5 --vary decel_scale=0.9:1.1:3 --vary inattentive_share=0:0.2:3"
+    " --vary l0_threshold=15:25:3 --vary vru_l1_threshold=4:6:3 --vary restitution=0:0.2:3"
+    " --vary 'jerk_scale@passenger/rear_end=0.5:1.5:3'";
+
+// Every variation's point at the model's value holds `fc`, and so does the top level.
+void expect_model_points(const json& doc, const json& fc) {
+  EXPECT_EQ(doc["fc"], fc);
+  for (const json& v : doc["variations"]) {
+    int at_model = 0;
+    for (const json& p : v["values"]) {
+      if (!p["model_value"].get<bool>()) continue;
+      ++at_model;
+      EXPECT_EQ(p["fc"], fc) << v["vary"];
+    }
+    EXPECT_EQ(at_model, 1) << v["vary"];
+  }
+}
+
+TEST_F(SensitivityCli, TheModelsValuesReproduceFraccolScoreOnScenes) {
+  ASSERT_EQ(run("score " + kScenes + " --json --out " + (dir_ / "r.csv").string()), 0) << err();
+  const json score = json::parse(slurp(dir_ / "stdout.txt"));
+  ASSERT_EQ(run("sensitivity " + kScenes + kVaries + " --out " + (dir_ / "s").string()), 0)
+      << err();
+  const json doc = out_json("s");
+  EXPECT_EQ(doc["conflicts"], score["scenes"]);
+  expect_model_points(doc, score["fc"]);
+  EXPECT_EQ(doc["variations"].size(), 7u);
+  EXPECT_EQ(doc["tornado"].size(), 7u);
+  // The CSV: a header and one row per value.
+  const std::string csv = slurp(dir_ / "s" / "sensitivity.csv");
+  EXPECT_EQ(csv.rfind("vary,parameter,scope,value,model_value,method,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 + 3 * 6);
+  EXPECT_NE(csv.find("\njerk_scale@passenger/rear_end=0.5:1.5:3,jerk_scale,passenger/rear_end,"),
+            std::string::npos);
+}
+
+TEST_F(SensitivityCli, TheModelsValuesReproduceTheCorpusAndItsExport) {
+  const fs::path run_dir = corpus_dir();
+  const std::string exported = " --scenes " + (dir_ / "e.csv").string() + " --meta " +
+                               (dir_ / "em.csv").string();
+  ASSERT_EQ(run("export " + run_dir.string() + exported), 0) << err();
+  ASSERT_EQ(run("score" + exported + " --json --out " + (dir_ / "r.csv").string()), 0) << err();
+  const json score = json::parse(slurp(dir_ / "stdout.txt"));
+  ASSERT_EQ(run("sensitivity " + run_dir.string() + kVaries + " --out " + (dir_ / "s").string()),
+            0)
+      << err();
+  const json doc = out_json("s");
+  EXPECT_EQ(doc["source"]["corpus"], (run_dir / "corpus.sqlite").string());
+  expect_model_points(doc, score["fc"]);
+}
+
+TEST_F(SensitivityCli, NoReweightGivesTheSameNumbers) {
+  ASSERT_EQ(run("sensitivity " + kScenes + kVaries + " --out " + (dir_ / "a").string()), 0);
+  ASSERT_EQ(run("sensitivity " + kScenes + kVaries + " --no-reweight --out " +
+                (dir_ / "b").string()),
+            0);
+  json a = out_json("a"), b = out_json("b");
+  int reweighted = 0;
+  for (std::size_t i = 0; i < a["variations"].size(); ++i) {
+    json& va = a["variations"][i];
+    json& vb = b["variations"][i];
+    reweighted += va["method"] == "reweight";
+    EXPECT_EQ(vb["method"], "rescore");
+    va.erase("method");
+    vb.erase("method");
+  }
+  EXPECT_EQ(reweighted, 3);  // inattentive_share, l0_threshold, vru_l1_threshold
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(SensitivityCli, AnUnknownParameterIsRefused) {
+  expect_bad_vary("hrt_scal=0.8:1.2:5", "unknown parameter 'hrt_scal'");
+  EXPECT_NE(err().find("did you mean 'hrt_scale'?"), std::string::npos) << err();
+}
+
+TEST_F(SensitivityCli, LoAboveHiIsRefused) {
+  expect_bad_vary("hrt_scale=1.2:0.8:5", "LO 1.2 must be below HI 0.8");
+}
+
+TEST_F(SensitivityCli, FewerThanTwoValuesAreRefused) {
+  expect_bad_vary("decel_scale=0.8:1.2:1", "N 1 must be at least 2");
+}
+
+TEST_F(SensitivityCli, AnUnknownScopeTypeIsRefused) {
+  expect_bad_vary("decel_scale@pasenger=0.8:1.2:3", "unknown agent type 'pasenger'");
+}
+
+TEST_F(SensitivityCli, AnUnknownScopeGroupIsRefused) {
+  expect_bad_vary("decel_scale@passenger/rearend=0.8:1.2:3", "unknown conflict group 'rearend'");
+}
+
+TEST_F(SensitivityCli, AMalformedRangeIsRefused) {
+  expect_bad_vary("hrt_scale=0.8-1.2", "expected LO:HI:N");
+  expect_bad_vary("hrt_scale", "expected PARAM=LO:HI:N");
+  expect_bad_vary("hrt_scale=a:1.2:3", "LO 'a' is not a number");
+  expect_bad_vary("hrt_scale=0.8:1.2:3.5", "N '3.5' is not a whole number");
+}
+
+TEST_F(SensitivityCli, AValueTheModelCannotTakeIsRefused) {
+  expect_bad_vary("hrt_shift=-2:0:3", "makes the model's smallest HRT");
+  expect_bad_vary("l1_threshold=4:25:3", "must stay below the model's vehicle_l0_mph 20");
+  expect_bad_vary("restitution=0:1.5:3", "must lie in [0, 1]");
+}
+
+TEST_F(SensitivityCli, EitherADirectoryOrScenes) {
+  EXPECT_EQ(run("sensitivity --vary hrt_scale=0.9:1.1:3 --out " + (dir_ / "o").string()), 2);
+  EXPECT_NE(err().find("field '--scenes'"), std::string::npos) << err();
+  EXPECT_EQ(run("sensitivity " + dir_.string() + " " + kScenes +
+                " --vary hrt_scale=0.9:1.1:3 --out " + (dir_ / "o").string()),
+            2);
+  EXPECT_EQ(run("sensitivity " + dir_.string() + " --vary hrt_scale=0.9:1.1:3 --out " +
+                (dir_ / "o").string()),
+            2);
+  EXPECT_NE(err().find("no corpus"), std::string::npos) << err();
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+}  // namespace
