@@ -1,6 +1,7 @@
 #include "fraccol/risk/scorer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -175,6 +176,7 @@ class Window {
   RolloutOutcome outcome(const ResponderMotion& m, int hit) const {
     return outcome_of(setup_, resolver_, m, hit, severity_);
   }
+  const Resolver& resolver() const { return resolver_; }
   /// The grid's outcomes share the logged one (set once the baselines are scored).
   void share_logged(const RolloutOutcome& logged) {
     shared_.emplace(setup_, resolver_, logged, severity_);
@@ -256,6 +258,32 @@ class Windows {
   std::optional<RolloutOutcome> logged_;
 };
 
+// The grid's sums under another severity setting, from the same motions and hits: the
+// severity stage of score_conflict again (the logged outcome first, shared as there).
+SeverityVariantScore under_severity(Windows& windows, const ResponderMotion& logged_motion,
+                                    const Windows::Hit& logged_hit, const std::vector<Reaction>& grid,
+                                    const std::vector<ResponderMotion>& motions,
+                                    const std::vector<Windows::Hit>& hits,
+                                    const SeverityConfig& severity) {
+  const Window& logged_window = windows.window(logged_hit.window);
+  const RolloutOutcome logged = outcome_of(logged_window.setup(), logged_window.resolver(),
+                                           logged_motion, logged_hit.index, severity);
+  std::array<std::optional<SharedOutcomes>, 2> shared;
+  SeverityVariantScore v;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const int w = hits[i].window;
+    if (!shared[w]) {
+      const Window& window = windows.window(w);
+      shared[w].emplace(window.setup(), window.resolver(), logged, severity);
+    }
+    const RolloutOutcome outcome = shared[w]->resolve(motions[i], hits[i].index);
+    v.pmf[outcome.level] += grid[i].weight;
+    if (!outcome.resolved) v.p_unresolved += grid[i].weight;
+    v.expected_injury_risk += grid[i].weight * outcome.injury_risk;
+  }
+  return v;
+}
+
 }  // namespace
 
 ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel& model,
@@ -315,6 +343,10 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
     if (keep_rollouts) {
       score.rollouts.push_back({grid[i], motions[i].t_react - conflict.por, outcome});
     }
+  }
+  for (const SeverityConfig& other : options.also_severities) {
+    score.under_severities.push_back(
+        under_severity(windows, baselines[1], baseline_hits[1], grid, motions, hits, other));
   }
   clock.lap(&ScoreTimings::severity);
   return score;

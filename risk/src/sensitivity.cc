@@ -41,6 +41,12 @@ void SweepTotals::add(const ConflictScore& score) {
   injury_risk += score.expected_injury_risk;
 }
 
+void SweepTotals::add(const SeverityVariantScore& score) {
+  fc.add(score.pmf);
+  unresolved += score.p_unresolved;
+  injury_risk += score.expected_injury_risk;
+}
+
 ConflictScore reweighted_score(const ConflictScore& stored, const std::vector<double>* weights,
                                const SeverityThresholds* thresholds, bool vru) {
   ConflictScore score;
@@ -64,6 +70,8 @@ struct SensitivitySweep::Prepared {
   std::vector<std::optional<BehaviourModel>> models;
   /// Per evaluation point: the thresholds a re-levelling uses.
   std::vector<SeverityThresholds> thresholds;
+  /// Per evaluation point of a severity-only variation: its index in severities_.
+  std::vector<std::size_t> severity;
   /// The inattentive share's carrier (inattentive_carrier) when it is not the model itself.
   std::optional<BehaviourModel> carrier;
 };
@@ -79,7 +87,7 @@ SensitivitySweep::SensitivitySweep(const BehaviourModel& model, std::vector<Vari
     VariationResult result;
     result.model_value = model_value(model, variation, field);
     result.rescoring = parameter_info(variation.parameter).rescoring;
-    result.reweighted = options.reweight && result.rescoring == Rescoring::kReweight;
+    result.method = options.reweight ? result.rescoring : Rescoring::kKernel;
     const double v0 = result.model_value;
     for (double value : variation.values()) result.points.push_back(point_at(value, v0));
     const double h = v0 == 0 ? kProbeStep : kProbeStep * std::abs(v0);
@@ -96,14 +104,17 @@ SensitivitySweep::SensitivitySweep(const BehaviourModel& model, std::vector<Vari
     points.push_back(&result.below);
     points.push_back(&result.above);
     for (const SweepPoint* p : points) {
-      const bool full = !p->model_value && !result.reweighted;
+      const bool full = !p->model_value && result.method == Rescoring::kKernel;
       prepared.models.push_back(full ? std::optional(varied_model(model, variation.parameter,
                                                                   p->value))
                                      : std::nullopt);
-      prepared.thresholds.push_back(
-          varied_model(severity_only, variation.parameter, p->value).severity.thresholds);
+      const SeverityConfig severity =
+          varied_model(severity_only, variation.parameter, p->value).severity;
+      prepared.thresholds.push_back(severity.thresholds);
+      prepared.severity.push_back(severities_.size());
+      if (result.method == Rescoring::kSeverity) severities_.push_back(severity);
     }
-    if (result.reweighted && variation.parameter == ModelParameter::kInattentiveShare &&
+    if (result.method == Rescoring::kReweight && variation.parameter == ModelParameter::kInattentiveShare &&
         (model.inattentive.weight == 0 || model.inattentive.weight == 1)) {
       prepared.carrier = inattentive_carrier(model);
     }
@@ -115,9 +126,20 @@ SensitivitySweep::SensitivitySweep(const BehaviourModel& model, std::vector<Vari
 
 SensitivitySweep::~SensitivitySweep() = default;
 
+ScoreOptions SensitivitySweep::base_options() const {
+  ScoreOptions options = options_.score;
+  options.also_severities = severities_;
+  return options;
+}
+
 void SensitivitySweep::add(const ConflictCase& conflict, const ConflictScore& base) {
   ++conflicts_;
   base_.add(base);
+  if (base.under_severities.size() != severities_.size()) {
+    ConflictScore with = score_conflict(conflict, model_, base_options(), true);
+    for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, with);
+    return;
+  }
   for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, base);
 }
 
@@ -138,7 +160,7 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
   const bool vru = has_vru(conflict);
   const bool share = result.variation.parameter == ModelParameter::kInattentiveShare;
   std::optional<ConflictScore> carrier_score;
-  if (result.reweighted && share && prepared.carrier) {
+  if (result.method == Rescoring::kReweight && share && prepared.carrier) {
     carrier_score = score_conflict(conflict, *prepared.carrier, options_.score, true);
   }
   const ConflictScore& carrier = carrier_score ? *carrier_score : base;
@@ -146,8 +168,10 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
     SweepPoint& p = *points[k];
     if (p.model_value) {
       p.totals.add(base);
-    } else if (!result.reweighted) {
+    } else if (result.method == Rescoring::kKernel) {
       p.totals.add(score_conflict(conflict, *prepared.models[k], options_.score, false));
+    } else if (result.method == Rescoring::kSeverity) {
+      p.totals.add(base.under_severities[prepared.severity[k]]);
     } else if (is_threshold(result.variation.parameter)) {
       p.totals.add(reweighted_score(base, nullptr, &prepared.thresholds[k], vru));
     } else {

@@ -145,12 +145,12 @@ TEST_F(SensitivityCli, NoReweightGivesTheSameNumbers) {
   for (std::size_t i = 0; i < a["variations"].size(); ++i) {
     json& va = a["variations"][i];
     json& vb = b["variations"][i];
-    reweighted += va["method"] == "reweight";
+    reweighted += va["method"] == "reweight" || va["method"] == "severity";
     EXPECT_EQ(vb["method"], "rescore");
     va.erase("method");
     vb.erase("method");
   }
-  EXPECT_EQ(reweighted, 3);  // inattentive_share, l0_threshold, vru_l1_threshold
+  EXPECT_EQ(reweighted, 4);  // inattentive_share, l0_threshold, vru_l1_threshold, restitution
   EXPECT_EQ(a, b);
 }
 

@@ -59,7 +59,7 @@ SweepTotals sweep_one(const BehaviourModel& model, const std::vector<ConflictCas
   SensitivityOptions options;
   options.reweight = reweight;
   SensitivitySweep sweep(model, {vary(text)}, options);
-  for (const ConflictCase& c : conflicts) sweep.add(c, score_conflict(c, model, options.score, true));
+  for (const ConflictCase& c : conflicts) sweep.add(c, score_conflict(c, model, sweep.base_options(), true));
   if (results) *results = sweep.results();
   return sweep.base();
 }
@@ -117,7 +117,7 @@ TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
     EXPECT_NEAR(r[0].points[i].totals.fc[Level::kL1], 0.5 * (1 - w), 1e-12) << w;
   }
   EXPECT_TRUE(r[0].points[0].model_value);
-  EXPECT_TRUE(r[0].reweighted);
+  EXPECT_EQ(r[0].method, Rescoring::kReweight);
   // At w0 = 0 the probe below is not admissible: a forward difference, slope 0.5, and no
   // elasticity (v0 = 0).
   const Elasticity e = elasticity(r[0], sweep_one(model, {worked_rear_end()}, "hrt_scale=1:2:2"), 3);
@@ -161,21 +161,25 @@ TEST(Sensitivity, ThresholdsReLevelTheStoredDeltaV) {
   EXPECT_EQ(swing(r[0], 3), 0.0);  // thresholds move probability between levels only
 }
 
+// The weight-only changes and the severity-only ones (restitution, μ: the severity stage
+// alone, on the model's own rollouts) against scoring the changed model in full.
 TEST(Sensitivity, ReweightingEqualsFullRescoringForEveryWeightOnlyChange) {
   const std::vector<ConflictCase> conflicts = mixed_conflicts();
   const std::vector<std::string> texts = {
       "inattentive_share=0:1:6",         "inattentive_share@passenger=0.1:0.9:3",
       "l0_threshold=8:30:7",             "l1_threshold=2:18:5",
       "vru_l0_threshold=6:30:5",         "vru_l1_threshold=1:14:5",
-      "l0_threshold@*/rear_end=10:25:4"};
+      "l0_threshold@*/rear_end=10:25:4", "restitution=0:1:5", "mu=0:2:5",
+      "mu@pedestrian=0.1:1:3"};
   for (double share : {0.0, 0.3, 1.0}) {
     const BehaviourModel model = parse_behaviour_model(fixed_model(share), "fixed.yaml");
     for (const std::string& text : texts) {
       std::vector<VariationResult> reweighted, full;
       sweep_one(model, conflicts, text, &reweighted, true);
       sweep_one(model, conflicts, text, &full, false);
-      ASSERT_TRUE(reweighted[0].reweighted) << text;
-      ASSERT_FALSE(full[0].reweighted) << text;
+      ASSERT_EQ(reweighted[0].method, parameter_info(reweighted[0].variation.parameter).rescoring)
+          << text;
+      ASSERT_EQ(full[0].method, Rescoring::kKernel) << text;
       for (std::size_t i = 0; i < full[0].points.size(); ++i) {
         expect_same(reweighted[0].points[i].totals, full[0].points[i].totals,
                     text + " share " + std::to_string(share) + " point " + std::to_string(i));

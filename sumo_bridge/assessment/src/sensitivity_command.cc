@@ -50,7 +50,7 @@ void feed(const SensitivityArgs& args, const risk::BehaviourModel& model,
     inputs.scenes = *args.scenes;
     inputs.meta = args.meta;
     inputs.model = args.model;
-    inputs.options = args.options;
+    inputs.options = sweep.base_options();
     inputs.keep_rollouts = true;
     score_scenes(inputs, [&](const risk::ConflictCase& conflict, const risk::ConflictScore& score,
                              const risk::SceneMeta*) { sweep.add(conflict, score); });
@@ -58,7 +58,8 @@ void feed(const SensitivityArgs& args, const risk::BehaviourModel& model,
   }
   const Corpus corpus = open_corpus_in(*args.dir);
   for (const ConflictRecord& record : corpus.conflicts()) {
-    sweep.add(record.conflict, risk::score_conflict(record.conflict, model, args.options, true));
+    sweep.add(record.conflict,
+              risk::score_conflict(record.conflict, model, sweep.base_options(), true));
   }
 }
 
@@ -83,9 +84,13 @@ ordered_json point_json(const risk::SweepPoint& p) {
           {"injury_risk", rounded_number(p.totals.injury_risk)}};
 }
 
+// What was done: "reweight", "severity" (the severity stage alone) or "rescore" (in full).
+std::string method(const risk::VariationResult& r) {
+  return r.method == risk::Rescoring::kKernel ? "rescore" : std::string(risk::to_string(r.method));
+}
+
 std::string method(const risk::VariationResult& r, const risk::SweepPoint& p) {
-  if (p.model_value) return "model";
-  return r.reweighted ? "reweight" : "rescore";
+  return p.model_value ? "model" : method(r);
 }
 
 ordered_json variation_json(const risk::VariationResult& r, const risk::SweepTotals& base,
@@ -102,7 +107,7 @@ ordered_json variation_json(const risk::VariationResult& r, const risk::SweepTot
           {"scope", r.variation.scope.text()},
           {"model_value", rounded_number(r.model_value)},
           {"rescoring", risk::to_string(r.rescoring)},
-          {"method", r.reweighted ? "reweight" : "rescore"},
+          {"method", method(r)},
           {"conflicts_in_scope", r.conflicts_in_scope},
           {"values", values},
           {"elasticity",

@@ -31,8 +31,9 @@ Subcommand add_sensitivity(CLI::App& app) {
                   "PARAM [what a change re-runs]:\n" +
                       sumo_bridge::sensitivity_parameters_text() +
                       "reweight: the model's own rollouts' outcomes (their delta-v) reweighted "
-                      "or re-levelled, no rollout run; severity and kernel: every value scored "
-                      "again (the severity stage alone is not yet split off)")
+                      "or re-levelled, no rollout run; severity: the crash severity of the "
+                      "model's own rollouts again, no rollout run; kernel: every rollout run "
+                      "again for each value")
       ->required();
   cmd->add_flag("--no-reweight", o->no_reweight,
                 "Score every value in full, weight-only changes too (the same numbers; for "

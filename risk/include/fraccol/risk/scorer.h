@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "fraccol/risk/behaviour_model.h"
@@ -39,6 +40,17 @@ struct ScoreOptions {
   Kernel kernel = Kernel::kFast;
   RolloutOptions rollout;
   ScoreTimings* timings = nullptr;  ///< not owned; when set, score_conflict adds to it
+  /// Further crash-severity settings to score on the same rollouts (`fraccol sensitivity`:
+  /// restitution, μ): the setup and kernels run once, the severity stage once more for each.
+  /// Not owned. Fills ConflictScore::under_severities.
+  std::span<const SeverityConfig> also_severities;
+};
+
+/// What a conflict's grid sums to under another crash-severity setting.
+struct SeverityVariantScore {
+  SeverityPmf pmf;
+  double p_unresolved = 0;
+  double expected_injury_risk = 0;
 };
 
 /// One grid point's rollout, for plots and inspection.
@@ -59,6 +71,9 @@ struct ConflictScore {
   RolloutOutcome logged;            ///< both agents as logged
   bool kinematic_timing = false;    ///< Markkula-2016 timing was applicable and used
   std::vector<ScoredRollout> rollouts;  ///< filled only when requested
+  /// One per ScoreOptions::also_severities, in its order: the same sums as score_conflict
+  /// with the model's severity replaced by that setting gives, bit for bit.
+  std::vector<SeverityVariantScore> under_severities;
 };
 
 ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel& model,

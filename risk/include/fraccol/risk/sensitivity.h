@@ -3,8 +3,10 @@
 // variation (model_variation.h) is evaluated at its N values and at two probes around the
 // model's value, the other parameters at the model's values, summed over conflicts added one
 // at a time in a fixed order. A weight-only change (inattentive share, thresholds) reweights
-// or re-levels the stored outcomes of the model's own rollouts; any other runs the scoring
-// again with the changed model. A value equal to the model's (within 1e-12, relative) is the
+// or re-levels the stored outcomes of the model's own rollouts; an impact change
+// (restitution, μ) re-runs only the severity stage, inside the model's own scoring of the
+// conflict (ScoreOptions::also_severities); any other runs the scoring again with the
+// changed model. A value equal to the model's (within 1e-12, relative) is the
 // model's own score, so every sweep holds the plain score exactly there.
 #include <cstddef>
 #include <optional>
@@ -24,6 +26,7 @@ struct SweepTotals {
   double unresolved = 0;      ///< Σ p_unresolved
   double injury_risk = 0;     ///< Σ expected injury risk
   void add(const ConflictScore& score);
+  void add(const SeverityVariantScore& score);
 };
 
 /// One evaluation point of a variation.
@@ -42,7 +45,7 @@ struct VariationResult {
   Variation variation;
   double model_value = 0;
   Rescoring rescoring = Rescoring::kKernel;  ///< what the parameter needs (model_variation.h)
-  bool reweighted = false;                   ///< true: its values reweighted stored outcomes
+  Rescoring method = Rescoring::kKernel;     ///< what was done (kKernel also under --no-reweight)
   std::size_t conflicts_in_scope = 0;
   std::vector<SweepPoint> points;  ///< the N values
   SweepPoint below, above;         ///< the probes (model_value flags the one-sided side)
@@ -64,8 +67,13 @@ class SensitivitySweep {
   SensitivitySweep(const SensitivitySweep&) = delete;
   SensitivitySweep& operator=(const SensitivitySweep&) = delete;
 
+  /// The options to score the model's own conflicts with: options.score with the severity
+  /// settings of the severity-only variations (valid while the sweep lives).
+  ScoreOptions base_options() const;
+
   /// Adds one conflict and its score under the model, with its rollouts kept
-  /// (score_conflict(conflict, model, options.score, true)).
+  /// (score_conflict(conflict, model, base_options(), true); a score without the severity
+  /// variants is scored once more for them).
   void add(const ConflictCase& conflict, const ConflictScore& base);
 
   const SweepTotals& base() const { return base_; }
@@ -80,6 +88,7 @@ class SensitivitySweep {
   SensitivityOptions options_;
   std::vector<VariationResult> results_;
   std::vector<Prepared> prepared_;
+  std::vector<SeverityConfig> severities_;  ///< of every severity-only point, in order
   SweepTotals base_;
   std::size_t conflicts_ = 0;
 };
