@@ -35,6 +35,7 @@ add_library(fraccol_risk
   src/aggregate.cc
   src/model_variation.cc
   src/sensitivity.cc
+  src/model_prior.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_model.cc
 )
 add_library(fraccol::risk ALIAS fraccol_risk)

@@ -74,9 +74,8 @@ std::vector<std::string_view> parameter_names() {
   return names;
 }
 
-ParameterScope parse_scope(std::string_view text, std::string_view whole,
-                           const std::string& field) {
-  ParameterScope scope;
+// The scope after '@' into `scope`; what is wrong with it otherwise.
+std::string parse_scope(std::string_view text, ParameterScope& scope) {
   const std::size_t slash = text.find('/');
   const std::string_view type = text.substr(0, slash);
   std::vector<std::string_view> types;
@@ -84,25 +83,23 @@ ParameterScope parse_scope(std::string_view text, std::string_view whole,
   if (type != "*") {
     scope.responder = parse_agent_type(type);
     if (!scope.responder) {
-      fail(field, whole,
-           "unknown agent type '" + std::string(type) + "' in the scope (allowed: " +
-               join_names(types) + ", or * for any)" + did_you_mean(type, types));
+      return "unknown agent type '" + std::string(type) + "' in the scope (allowed: " +
+             join_names(types) + ", or * for any)" + did_you_mean(type, types);
     }
   }
-  if (slash == std::string_view::npos) return scope;
+  if (slash == std::string_view::npos) return "";
   const std::string_view group = text.substr(slash + 1);
   std::vector<std::string_view> groups;
   for (ConflictGroup g : kGroups) groups.push_back(to_string(g));
   if (group != "*") {
     scope.group = parse_conflict_group(group);
     if (!scope.group) {
-      fail(field, whole,
-           "unknown conflict group '" + std::string(group) + "' in the scope (allowed: " +
-               join_names(groups) + ", or * for any)" + did_you_mean(group, groups));
+      return "unknown conflict group '" + std::string(group) + "' in the scope (allowed: " +
+             join_names(groups) + ", or * for any)" + did_you_mean(group, groups);
     }
   }
-  if (!scope.responder && !scope.group) fail(field, whole, "the scope */* is all: leave it out");
-  return scope;
+  if (!scope.responder && !scope.group) return "the scope */* is all: leave it out";
+  return "";
 }
 
 // The range any model allows ("" inside it).
@@ -129,8 +126,9 @@ std::string outside_range(ModelParameter p, double v) {
 }
 
 template <typename F>
-void for_each_grid(BehaviourModel& model, F&& f) {
+void for_each_grid(BehaviourModel& model, const ParameterScope& scope, F&& f) {
   for (auto& [key, response] : model.responders) {
+    if (!scope.covers(key.first, key.second)) continue;
     f(response.grid, false);
     if (response.kinematic_grid) f(*response.kinematic_grid, true);
   }
@@ -210,6 +208,21 @@ std::vector<double> Variation::values() const {
   return v;
 }
 
+std::string parse_target(std::string_view target, ModelParameter& parameter,
+                         ParameterScope& scope) {
+  const std::size_t at = target.find('@');
+  const std::string_view name = target.substr(0, at);
+  const std::vector<std::string_view> names = parameter_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    return "unknown parameter '" + std::string(name) + "' (allowed: " + join_names(names) + ")" +
+           did_you_mean(name, names);
+  }
+  parameter = kParameters[static_cast<std::size_t>(it - names.begin())].parameter;
+  scope = {};
+  return at == std::string_view::npos ? "" : parse_scope(target.substr(at + 1), scope);
+}
+
 Variation parse_variation(std::string_view text, const std::string& field) {
   Variation v;
   v.text = std::string(text);
@@ -217,18 +230,11 @@ Variation parse_variation(std::string_view text, const std::string& field) {
   if (eq == std::string_view::npos) {
     fail(field, text, "expected PARAM=LO:HI:N or PARAM@TYPE/GROUP=LO:HI:N");
   }
-  const std::string_view target = text.substr(0, eq);
-  const std::size_t at = target.find('@');
-  const std::string_view name = target.substr(0, at);
-  const std::vector<std::string_view> names = parameter_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    fail(field, text,
-         "unknown parameter '" + std::string(name) + "' (allowed: " + join_names(names) + ")" +
-             did_you_mean(name, names));
+  if (const std::string why = parse_target(text.substr(0, eq), v.parameter, v.scope);
+      !why.empty()) {
+    fail(field, text, why);
   }
-  v.parameter = kParameters[static_cast<std::size_t>(it - names.begin())].parameter;
-  if (at != std::string_view::npos) v.scope = parse_scope(target.substr(at + 1), text, field);
+  const std::string_view name = parameter_info(v.parameter).name;
 
   std::string_view range = text.substr(eq + 1);
   std::array<std::string_view, 3> parts;
@@ -345,41 +351,42 @@ void check_variation(const BehaviourModel& model, const Variation& variation,
   }
 }
 
-BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value) {
+BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value,
+                            const ParameterScope& scope) {
   BehaviourModel out = model;
   SeverityConfig& severity = out.severity;
   switch (parameter) {
     case ModelParameter::kHrtScale:
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
         if (!kinematic) for (Reaction& r : grid) r.timing *= value;
       });
       break;
     case ModelParameter::kHrtShift:
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
         if (!kinematic) for (Reaction& r : grid) r.timing += value;
       });
       break;
     case ModelParameter::kMarkkulaAlpha:
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool kinematic) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
         if (kinematic) for (Reaction& r : grid) r.timing *= value;
       });
       break;
     case ModelParameter::kDecelScale:
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool) {
         for (Reaction& r : grid) r.decel *= value;
       });
       break;
     case ModelParameter::kJerkScale:
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool) {
         for (Reaction& r : grid) r.jerk *= value;
       });
       break;
     case ModelParameter::kInattentiveShare:
       if (value == model.inattentive.weight) break;
-      for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool) {
         grid = inattentive_mixture(attentive_part(model, grid), value, model.inattentive.extra_delay, false);
       });
-      out.inattentive.weight = value;
+      if (!scope.responder && !scope.group) out.inattentive.weight = value;
       break;
     case ModelParameter::kRestitution:
       severity.restitution = value;
@@ -407,7 +414,7 @@ BehaviourModel inattentive_carrier(const BehaviourModel& model) {
   const double w = model.inattentive.weight;
   if (w > 0 && w < 1) return model;
   BehaviourModel out = model;
-  for_each_grid(out, [&](std::vector<Reaction>& grid, bool) {
+  for_each_grid(out, {}, [&](std::vector<Reaction>& grid, bool) {
     grid = inattentive_mixture(attentive_part(model, grid), 0.5, model.inattentive.extra_delay, true);
   });
   out.inattentive.weight = 0.5;

@@ -9,6 +9,7 @@
 
 #include "fraccol/risk/conflict_analysis.h"
 #include "fraccol/risk/error.h"
+#include "fraccol/risk/model_prior.h"
 #include "fraccol/risk/sensitivity.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/corpus.h"
@@ -44,7 +45,11 @@ void check_sources(const SensitivityArgs& args) {
 // The conflicts in the order `fraccol score` (scene file order) or the corpus (run, scene
 // id) gives them, each with its score under the model and its rollouts.
 void feed(const SensitivityArgs& args, const risk::BehaviourModel& model,
-          risk::SensitivitySweep& sweep) {
+          risk::SensitivitySweep& sweep, risk::PriorSweep* prior) {
+  const auto add = [&](const risk::ConflictCase& conflict, const risk::ConflictScore& score) {
+    sweep.add(conflict, score);
+    if (prior) prior->add(conflict, score);
+  };
   if (args.scenes) {
     ScoreInputs inputs;
     inputs.scenes = *args.scenes;
@@ -53,13 +58,12 @@ void feed(const SensitivityArgs& args, const risk::BehaviourModel& model,
     inputs.options = sweep.base_options();
     inputs.keep_rollouts = true;
     score_scenes(inputs, [&](const risk::ConflictCase& conflict, const risk::ConflictScore& score,
-                             const risk::SceneMeta*) { sweep.add(conflict, score); });
+                             const risk::SceneMeta*) { add(conflict, score); });
     return;
   }
   const Corpus corpus = open_corpus_in(*args.dir);
   for (const ConflictRecord& record : corpus.conflicts()) {
-    sweep.add(record.conflict,
-              risk::score_conflict(record.conflict, model, sweep.base_options(), true));
+    add(record.conflict, risk::score_conflict(record.conflict, model, sweep.base_options(), true));
   }
 }
 
@@ -120,8 +124,45 @@ ordered_json variation_json(const risk::VariationResult& r, const risk::SweepTot
           {"rank", rank}};
 }
 
+// The prior's summary: per level the median and 90 % interval of Σ over the drawn models,
+// what was drawn and each draw's sums.
+ordered_json prior_json(const risk::PriorSweep& prior) {
+  ordered_json entries = ordered_json::array();
+  for (const risk::PriorEntry& e : prior.prior().entries) {
+    static constexpr std::array<const char*, 3> kFamilies = {"uniform", "normal", "lognormal"};
+    ordered_json entry = {{"key", e.key},
+                          {"family", kFamilies[static_cast<std::size_t>(e.family)]},
+                          {"parameters", {e.a, e.b}}};
+    entry["clip"] = e.clip ? ordered_json({e.clip->first, e.clip->second}) : ordered_json(nullptr);
+    entries.push_back(entry);
+  }
+  ordered_json fc;
+  for (std::size_t i = 0; i < kLevelKeys.size(); ++i) {
+    std::vector<double> sums;
+    for (const risk::LevelSums& s : prior.sums()) sums.push_back(i < 3 ? s.by_level[i] : s.total());
+    fc[kLevelKeys[i]] = {{"median", rounded_number(risk::quantile(sums, 0.5))},
+                         {"q05", rounded_number(risk::quantile(sums, 0.05))},
+                         {"q95", rounded_number(risk::quantile(sums, 0.95))}};
+  }
+  ordered_json draws = ordered_json::array();
+  for (std::size_t d = 0; d < prior.sums().size(); ++d) {
+    ordered_json values = ordered_json::array();
+    for (double v : prior.values()[d]) values.push_back(rounded_number(v));
+    draws.push_back({{"values", values}, {"fc", levels_json(prior.sums()[d])}});
+  }
+  return {{"file", prior.prior().file},
+          {"draws", prior.prior().draws},
+          {"seed", prior.prior().seed},
+          {"method", prior.reweighted() ? "reweight" : "rescore"},
+          {"parameters", entries},
+          {"quantiles", "linear between order statistics, h = (K - 1) p"},
+          {"fc", fc},
+          {"each_draw", draws}};
+}
+
 ordered_json sensitivity_json(const SensitivityArgs& args, const risk::SensitivitySweep& sweep,
-                              const std::vector<std::size_t>& order) {
+                              const std::vector<std::size_t>& order,
+                              const risk::PriorSweep* prior) {
   std::vector<std::size_t> rank(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i + 1;
   ordered_json variations = ordered_json::array();
@@ -152,7 +193,8 @@ ordered_json sensitivity_json(const SensitivityArgs& args, const risk::Sensitivi
           {"injury_risk", rounded_number(sweep.base().injury_risk)},
           {"probe_step", risk::kProbeStep},
           {"variations", variations},
-          {"tornado", tornado}};
+          {"tornado", tornado},
+          {"prior", prior ? prior_json(*prior) : ordered_json(nullptr)}};
 }
 
 void write_csv(std::ostream& out, const risk::SensitivitySweep& sweep) {
@@ -177,6 +219,7 @@ std::string tornado_text(const risk::SensitivitySweep& sweep,
   std::ostringstream out;
   out << fmt::format("{} conflicts, model sum of fc {:.6g} (L0 {:.6g})\n", sweep.conflicts(),
                      sweep.base().fc.total(), sweep.base().fc[risk::Level::kL0]);
+  if (order.empty()) return out.str();
   out << fmt::format("{:>4}  {:<40} {:>12} {:>12} {:>12} {:>10}\n", "rank", "vary", "fc at LO",
                      "fc at HI", "swing", "elasticity");
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -202,6 +245,9 @@ std::string sensitivity_parameters_text() {
 
 std::string run_sensitivity(const SensitivityArgs& args) {
   check_sources(args);
+  if (args.vary.empty() && !args.prior) {
+    throw InputError("", 0, "--vary", "give at least one --vary PARAM=LO:HI:N or a --prior FILE");
+  }
   std::vector<risk::Variation> variations;
   for (const std::string& text : args.vary) variations.push_back(risk::parse_variation(text));
   const fs::path corpus_file = args.dir ? *args.dir / "corpus.sqlite" : fs::path();
@@ -209,13 +255,17 @@ std::string run_sensitivity(const SensitivityArgs& args) {
   const fs::path* meta = args.meta ? &*args.meta : nullptr;
   const fs::path* model_file = args.model ? &*args.model : nullptr;
   const fs::path* corpus = args.dir ? &corpus_file : nullptr;
-  require_not_an_input(args.out, {kCsvName, kJsonName}, "--out", {scenes, meta, model_file, corpus});
+  const fs::path* prior_file = args.prior ? &*args.prior : nullptr;
+  require_not_an_input(args.out, {kCsvName, kJsonName}, "--out",
+                       {scenes, meta, model_file, corpus, prior_file});
   const risk::BehaviourModel model = load_model(args.model);
   risk::SensitivityOptions options;
   options.score = args.options;
   options.reweight = args.reweight;
   risk::SensitivitySweep sweep(model, std::move(variations), options);
-  feed(args, model, sweep);
+  std::optional<risk::PriorSweep> prior;
+  if (args.prior) prior.emplace(model, risk::load_model_prior(*args.prior, model), args.options);
+  feed(args, model, sweep, prior ? &*prior : nullptr);
   const std::vector<std::size_t> order = risk::tornado_order(sweep.results());
 
   std::error_code error;
@@ -227,10 +277,20 @@ std::string run_sensitivity(const SensitivityArgs& args) {
   AtomicFile csv(args.out / kCsvName);
   write_csv(csv.stream(), sweep);
   AtomicFile json(args.out / kJsonName);
-  json.stream() << sensitivity_json(args, sweep, order).dump(2) << '\n';
+  json.stream() << sensitivity_json(args, sweep, order, prior ? &*prior : nullptr).dump(2)
+                << '\n';
   csv.commit();
   json.commit();
-  return tornado_text(sweep, order);
+  std::string text = tornado_text(sweep, order);
+  if (prior) {
+    const ordered_json fc = prior_json(*prior)["fc"];
+    text += fmt::format("prior {} ({} drawn models): sum of fc median {} [90 %: {}, {}], L0 median {} "
+                        "[{}, {}]\n",
+                        prior->prior().file, prior->prior().draws, fc["total"]["median"].dump(),
+                        fc["total"]["q05"].dump(), fc["total"]["q95"].dump(),
+                        fc["L0"]["median"].dump(), fc["L0"]["q05"].dump(), fc["L0"]["q95"].dump());
+  }
+  return text;
 }
 
 }  // namespace fraccol::sumo_bridge

@@ -33,8 +33,11 @@ Subcommand add_sensitivity(CLI::App& app) {
                       "reweight: the model's own rollouts' outcomes (their delta-v) reweighted "
                       "or re-levelled, no rollout run; severity: the crash severity of the "
                       "model's own rollouts again, no rollout run; kernel: every rollout run "
-                      "again for each value")
-      ->required();
+                      "again for each value");
+  cmd->add_option("--prior", a.prior,
+                  "Prior YAML: a distribution per parameter, K seeded draws; the median and "
+                  "90 % interval of the sum of fc per level over the drawn models "
+                  "(thresholds and the inattentive share reweight, any other re-scores)");
   cmd->add_flag("--no-reweight", o->no_reweight,
                 "Score every value in full, weight-only changes too (the same numbers; for "
                 "checking)");

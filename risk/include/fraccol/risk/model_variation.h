@@ -71,6 +71,11 @@ struct Variation {
   std::vector<double> values() const;
 };
 
+/// `PARAM[@TYPE[/GROUP]]` into `parameter` and `scope`; what is wrong with it otherwise
+/// ("" when nothing is): an unknown parameter, type or group, with the nearest name.
+std::string parse_target(std::string_view target, ModelParameter& parameter,
+                         ParameterScope& scope);
+
 /// Parses `PARAM[@TYPE[/GROUP]]=LO:HI:N` (TYPE and GROUP as the model file spells them,
 /// `*` for any). InputError with field `field` quoting the text on an unknown parameter,
 /// type or group (with the nearest name), a malformed text, LO ≥ HI, N < 2 or N > 1000, or
@@ -96,10 +101,13 @@ std::string inadmissible(const BehaviourModel& model, ModelParameter parameter,
 void check_variation(const BehaviourModel& model, const Variation& variation,
                      const std::string& field = "--vary");
 
-/// The model with the parameter set to `value` for every responder (scopes are applied by
-/// the caller, per conflict). The inattentive share rebuilds each grid as the mixture of its
-/// attentive part with the extra delays, as the model file's reader does.
-BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value);
+/// The model with the parameter set to `value`: a grid parameter (HRT, jerk, deceleration,
+/// α, inattentive share) for the responders in `scope`, a severity setting for the whole
+/// model (its scope is the caller's to apply, per conflict). The inattentive share rebuilds
+/// each grid as the mixture of its attentive part with the extra delays, as the model file's
+/// reader does (and sets the model's share when the scope is all).
+BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value,
+                            const ParameterScope& scope = {});
 
 /// The model itself when its inattentive share is strictly between 0 and 1, else the model
 /// at share 1/2: a model whose grids hold every point that any share weighs (the attentive

@@ -6,7 +6,8 @@
 // stores). Writes, each complete or absent (README "Formats"):
 //   sensitivity.csv   one row per variation and value: Σ P(L0), Σ P(L1), Σ P(L2), Σ fc, …
 //   sensitivity.json  the model's own sums, per variation its values, elasticity at the
-//                     model's value, swing and rank, and the tornado (ranked by swing)
+//                     model's value, swing and rank, and the tornado (ranked by swing); with
+//                     --prior, Σ fc per level over the drawn models (median, 90 % interval)
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct SensitivityArgs {
   std::optional<std::filesystem::path> model;   ///< nullopt: the embedded default model
   risk::ScoreOptions options;
   std::vector<std::string> vary;  ///< `PARAM[@TYPE[/GROUP]]=LO:HI:N`, each as given
+  std::optional<std::filesystem::path> prior;  ///< --prior FILE (risk/model_prior.h)
   bool reweight = true;           ///< false: --no-reweight, every value scored in full
   std::filesystem::path out;      ///< output directory
 };
@@ -33,7 +35,7 @@ std::string sensitivity_parameters_text();
 
 /// Runs the sweeps and writes DIR/sensitivity.csv and DIR/sensitivity.json. Returns the
 /// tornado as a table for standard output. risk::InputError (exit 2) on a bad --vary (naming
-/// it and its text), both or neither of DIR and --scenes, --meta without --scenes, or bad
+/// it and its text) or prior (its file, line and key), neither of them, both or neither of DIR and --scenes, --meta without --scenes, or bad
 /// input files; nothing is written then.
 std::string run_sensitivity(const SensitivityArgs& args);
 
