@@ -4,6 +4,7 @@
 // value, leaving nothing behind.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -186,6 +187,39 @@ TEST_F(SensitivityCli, AValueTheModelCannotTakeIsRefused) {
   expect_bad_vary("hrt_shift=-2:0:3", "makes the model's smallest HRT");
   expect_bad_vary("l1_threshold=4:25:3", "must stay below the model's vehicle_l0_mph 20");
   expect_bad_vary("restitution=0:1.5:3", "must lie in [0, 1]");
+}
+
+TEST_F(SensitivityCli, APriorGivesTheDrawnModelsMedianAndIntervalReproducibly) {
+  std::ofstream(dir_ / "prior.yaml") << "draws: 40\nseed: 2\nparameters:\n"
+                                        "  hrt_scale: {lognormal: [0.0, 0.15]}\n"
+                                        "  l0_threshold: {uniform: [16, 24]}\n";
+  const std::string args = "sensitivity " + kScenes + " --prior " + (dir_ / "prior.yaml").string();
+  ASSERT_EQ(run(args + " --out " + (dir_ / "a").string()), 0) << err();
+  ASSERT_EQ(run(args + " --out " + (dir_ / "b").string()), 0) << err();
+  EXPECT_EQ(slurp(dir_ / "a" / "sensitivity.json"), slurp(dir_ / "b" / "sensitivity.json"));
+  const json prior = out_json("a")["prior"];
+  EXPECT_EQ(prior["draws"], 40);
+  EXPECT_EQ(prior["method"], "rescore");
+  EXPECT_EQ(prior["each_draw"].size(), 40u);
+  for (const char* level : {"L0", "L1", "L2", "total"}) {
+    const json& q = prior["fc"][level];
+    EXPECT_LE(q["q05"].get<double>(), q["median"].get<double>()) << level;
+    EXPECT_LE(q["median"].get<double>(), q["q95"].get<double>()) << level;
+  }
+  EXPECT_NE(slurp(dir_ / "stdout.txt").find("drawn models"), std::string::npos);
+}
+
+TEST_F(SensitivityCli, ABadPriorNamesItsFileLineAndKey) {
+  const fs::path prior = dir_ / "prior.yaml";
+  std::ofstream(prior) << "draws: 10\nparameters:\n  decel_scale: {normal: [1.0, -0.1]}\n";
+  EXPECT_EQ(run("sensitivity " + kScenes + " --prior " + prior.string() + " --out " +
+                (dir_ / "o").string()),
+            2);
+  EXPECT_NE(err().find(prior.string() + ":3: field 'parameters.decel_scale.normal': sigma must "
+                                        "be > 0"),
+            std::string::npos)
+      << err();
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
 
 TEST_F(SensitivityCli, EitherADirectoryOrScenes) {
