@@ -38,8 +38,8 @@ class PriorReader {
                      at.path, message);
   }
 
-  std::vector<std::pair<std::string, Node>> entries(const Node& map,
-                                                    std::span<const std::string_view> allowed) const {
+  std::vector<std::pair<std::string, Node>> entries(
+      const Node& map, std::span<const std::string_view> allowed) const {
     if (!map.node.IsMap()) fail(map, "expected a mapping");
     std::vector<std::pair<std::string, Node>> out;
     for (auto it = map.node.begin(); it != map.node.end(); ++it) {
@@ -68,7 +68,8 @@ class PriorReader {
     std::array<double, 2> v{};
     for (std::size_t i = 0; i < 2; ++i) {
       const YAML::Node e = n.node[i];
-      v[i] = number({e, n.path + "[" + std::to_string(i) + "]", e.Mark().is_null() ? n.mark : e.Mark()});
+      v[i] = number(
+          {e, n.path + "[" + std::to_string(i) + "]", e.Mark().is_null() ? n.mark : e.Mark()});
     }
     return {v[0], v[1]};
   }
@@ -109,12 +110,13 @@ PriorEntry entry(const PriorReader& reader, const std::string& key, const Node& 
     if (k != "clip") families.push_back(&n);
   }
   if (families.size() != 1) {
-    reader.fail(field, "give exactly one of uniform: [lo, hi], normal: [mean, sd], "
-                       "lognormal: [mu, sigma]");
+    reader.fail(field,
+                "give exactly one of uniform: [lo, hi], normal: [mean, sd], "
+                "lognormal: [mu, sigma]");
   }
   const Node& family = *families.front();
   const std::string name = family.path.substr(family.path.rfind('.') + 1);
-  e.family = name == "uniform" ? PriorFamily::kUniform
+  e.family = name == "uniform"  ? PriorFamily::kUniform
              : name == "normal" ? PriorFamily::kNormal
                                 : PriorFamily::kLognormal;
   std::tie(e.a, e.b) = reader.pair(family);
@@ -153,7 +155,9 @@ PriorEntry entry(const PriorReader& reader, const std::string& key, const Node& 
 double inverse(const PriorEntry& e, double u) {
   if (e.family == PriorFamily::kUniform) return e.a + (e.b - e.a) * u;
   const bool log = e.family == PriorFamily::kLognormal;
-  const auto z = [&](double x) { return log ? (x > 0 ? (std::log(x) - e.a) / e.b : -kInf) : (x - e.a) / e.b; };
+  const auto z = [&](double x) {
+    return log ? (x > 0 ? (std::log(x) - e.a) / e.b : -kInf) : (x - e.a) / e.b;
+  };
   double lo_z = -9, hi_z = 9;  // Φ(±9) is 0 and 1 to double precision
   if (e.clip) {
     lo_z = std::max(lo_z, z(e.clip->first));
@@ -170,9 +174,7 @@ double inverse(const PriorEntry& e, double u) {
   return value;
 }
 
-bool reweightable(ModelParameter p) {
-  return parameter_info(p).rescoring == Rescoring::kReweight;
-}
+bool reweightable(ModelParameter p) { return parameter_info(p).rescoring == Rescoring::kReweight; }
 
 bool is_grid(ModelParameter p) {
   return parameter_info(p).rescoring == Rescoring::kKernel ||
@@ -198,7 +200,8 @@ ModelPrior parse_model_prior(const std::string& yaml, const std::string& name,
   prior.draws = static_cast<std::size_t>(k);
   if (const Node* seed = find(top, "seed")) {
     const double s = reader.number(*seed);
-    if (s < 0 || s != std::floor(s) || s > 9e15) reader.fail(*seed, "seed must be a whole number ≥ 0");
+    if (s < 0 || s != std::floor(s) || s > 9e15)
+      reader.fail(*seed, "seed must be a whole number ≥ 0");
     prior.seed = static_cast<std::uint64_t>(s);
   }
   const Node* parameters = find(top, "parameters");
@@ -208,10 +211,12 @@ ModelPrior parse_model_prior(const std::string& yaml, const std::string& name,
     for (const PriorEntry& other : prior.entries) {
       const bool types = !e.scope.responder || !other.scope.responder ||
                          *e.scope.responder == *other.scope.responder;
-      const bool groups = !e.scope.group || !other.scope.group || *e.scope.group == *other.scope.group;
+      const bool groups =
+          !e.scope.group || !other.scope.group || *e.scope.group == *other.scope.group;
       if (e.parameter == other.parameter && types && groups) {
-        reader.fail(field, "'" + key + "' and '" + other.key +
-                               "' both cover some conflicts; give each parameter once per conflict");
+        reader.fail(field,
+                    "'" + key + "' and '" + other.key +
+                        "' both cover some conflicts; give each parameter once per conflict");
       }
     }
     prior.entries.push_back(std::move(e));
@@ -253,9 +258,9 @@ PriorSweep::PriorSweep(const BehaviourModel& model, ModelPrior prior, const Scor
   sums_.resize(values_.size());
   reweighted_ = std::all_of(prior_.entries.begin(), prior_.entries.end(),
                             [](const PriorEntry& e) { return reweightable(e.parameter); });
-  const bool share = std::any_of(prior_.entries.begin(), prior_.entries.end(), [](const PriorEntry& e) {
-    return e.parameter == ModelParameter::kInattentiveShare;
-  });
+  const bool share = std::any_of(
+      prior_.entries.begin(), prior_.entries.end(),
+      [](const PriorEntry& e) { return e.parameter == ModelParameter::kInattentiveShare; });
   if (reweighted_ && share) carrier_ = inattentive_carrier(model);
   if (reweighted_) return;
   for (const std::vector<double>& d : values_) {
@@ -273,9 +278,9 @@ PriorSweep::~PriorSweep() = default;
 void PriorSweep::add(const ConflictCase& conflict, const ConflictScore& base) {
   const ConflictGroup group = group_of(conflict.type);
   const bool vru = is_vulnerable(conflict.initiator.type) || is_vulnerable(conflict.responder.type);
-  std::optional<ConflictScore> carrier_score;
-  if (carrier_) carrier_score = score_conflict(conflict, *carrier_, options_, true);
-  const ConflictScore& carrier = carrier_score ? *carrier_score : base;
+  std::optional<ConflictScore> joined;
+  if (carrier_) joined = all_share_rollouts(model_, carrier_, conflict, base, options_);
+  const ConflictScore& carrier = joined ? *joined : base;
   for (std::size_t d = 0; d < values_.size(); ++d) {
     // The severity settings and share of the entries that cover this conflict, in file order.
     BehaviourModel severity_only;
@@ -298,7 +303,8 @@ void PriorSweep::add(const ConflictCase& conflict, const ConflictScore& base) {
       }
       const ConflictScore& stored = share ? carrier : base;
       sums_[d].add(reweighted_score(stored, share ? &weights : nullptr,
-                                    &severity_only.severity.thresholds, vru).pmf);
+                                    &severity_only.severity.thresholds, vru)
+                       .pmf);
       continue;
     }
     BehaviourModel& m = models_[d];

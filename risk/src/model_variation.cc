@@ -16,17 +16,15 @@ namespace {
 constexpr int kMaxValues = 1000;
 
 constexpr std::array<ParameterInfo, 12> kParameters = {{
-    {ModelParameter::kHrtScale, "hrt_scale",
-     "every fixed-timing reaction time (hrt) x s, s > 0", Rescoring::kKernel},
+    {ModelParameter::kHrtScale, "hrt_scale", "every fixed-timing reaction time (hrt) x s, s > 0",
+     Rescoring::kKernel},
     {ModelParameter::kHrtShift, "hrt_shift",
      "every fixed-timing reaction time (hrt) + s seconds (no HRT below 0)", Rescoring::kKernel},
     {ModelParameter::kDecelScale, "decel_scale", "every steady deceleration x s, s > 0",
      Rescoring::kKernel},
-    {ModelParameter::kJerkScale, "jerk_scale", "every brake jerk x s, s > 0",
-     Rescoring::kKernel},
+    {ModelParameter::kJerkScale, "jerk_scale", "every brake jerk x s, s > 0", Rescoring::kKernel},
     {ModelParameter::kInattentiveShare, "inattentive_share",
-     "the inattentive mixture's weight w in [0, 1] (needs its extra_delay)",
-     Rescoring::kReweight},
+     "the inattentive mixture's weight w in [0, 1] (needs its extra_delay)", Rescoring::kReweight},
     {ModelParameter::kMarkkulaAlpha, "markkula_alpha",
      "every Markkula-2016 alpha x s, s > 0 (timing: markkula2016 groups)", Rescoring::kKernel},
     {ModelParameter::kRestitution, "restitution", "the impact's restitution e in [0, 1]",
@@ -34,11 +32,9 @@ constexpr std::array<ParameterInfo, 12> kParameters = {{
     {ModelParameter::kMu, "mu", "the impact's friction limit mu >= 0 (the model's not null)",
      Rescoring::kSeverity},
     {ModelParameter::kL0Threshold, "l0_threshold",
-     "vehicle_l0_mph: larger delta-v at or above it is L0 (vehicles only)",
-     Rescoring::kReweight},
+     "vehicle_l0_mph: larger delta-v at or above it is L0 (vehicles only)", Rescoring::kReweight},
     {ModelParameter::kL1Threshold, "l1_threshold",
-     "vehicle_l1_mph: larger delta-v at or above it is L1 (vehicles only)",
-     Rescoring::kReweight},
+     "vehicle_l1_mph: larger delta-v at or above it is L1 (vehicles only)", Rescoring::kReweight},
     {ModelParameter::kVruL0Threshold, "vru_l0_threshold",
      "vru_l0_mph: contact speed above it is L0 (pedestrians, cyclists)", Rescoring::kReweight},
     {ModelParameter::kVruL1Threshold, "vru_l1_threshold",
@@ -83,8 +79,9 @@ std::string parse_scope(std::string_view text, ParameterScope& scope) {
   if (type != "*") {
     scope.responder = parse_agent_type(type);
     if (!scope.responder) {
-      return "unknown agent type '" + std::string(type) + "' in the scope (allowed: " +
-             join_names(types) + ", or * for any)" + did_you_mean(type, types);
+      return "unknown agent type '" + std::string(type) +
+             "' in the scope (allowed: " + join_names(types) + ", or * for any)" +
+             did_you_mean(type, types);
     }
   }
   if (slash == std::string_view::npos) return "";
@@ -94,8 +91,9 @@ std::string parse_scope(std::string_view text, ParameterScope& scope) {
   if (group != "*") {
     scope.group = parse_conflict_group(group);
     if (!scope.group) {
-      return "unknown conflict group '" + std::string(group) + "' in the scope (allowed: " +
-             join_names(groups) + ", or * for any)" + did_you_mean(group, groups);
+      return "unknown conflict group '" + std::string(group) +
+             "' in the scope (allowed: " + join_names(groups) + ", or * for any)" +
+             did_you_mean(group, groups);
     }
   }
   if (!scope.responder && !scope.group) return "the scope */* is all: leave it out";
@@ -136,7 +134,8 @@ void for_each_grid(BehaviourModel& model, const ParameterScope& scope, F&& f) {
 
 // The attentive part of a grid of the model (README "Behaviour model YAML": the mixture is
 // (1 − w)·attentive + w·(attentive delayed by each extra-delay bin), attentive block first).
-std::vector<Reaction> attentive_part(const BehaviourModel& model, const std::vector<Reaction>& grid) {
+std::vector<Reaction> attentive_part(const BehaviourModel& model,
+                                     const std::vector<Reaction>& grid) {
   const double w = model.inattentive.weight;
   if (w == 0) return grid;
   const Pmf& extra = model.inattentive.extra_delay;
@@ -258,15 +257,17 @@ Variation parse_variation(std::string_view text, const std::string& field) {
     fail(field, text, "LO " + number_text(*lo) + " must be below HI " + number_text(*hi));
   }
   if (count < 2 || count > kMaxValues) {
-    fail(field, text, "N " + std::to_string(count) + " must be at least 2 and at most " +
-                          std::to_string(kMaxValues));
+    fail(field, text,
+         "N " + std::to_string(count) + " must be at least 2 and at most " +
+             std::to_string(kMaxValues));
   }
   v.lo = *lo;
   v.hi = *hi;
   v.count = count;
   for (double end_value : {v.lo, v.hi}) {
     const std::string why = outside_range(v.parameter, end_value);
-    if (!why.empty()) fail(field, text, std::string(name) + " " + number_text(end_value) + ": " + why);
+    if (!why.empty())
+      fail(field, text, std::string(name) + " " + number_text(end_value) + ": " + why);
   }
   return v;
 }
@@ -358,17 +359,20 @@ BehaviourModel varied_model(const BehaviourModel& model, ModelParameter paramete
   switch (parameter) {
     case ModelParameter::kHrtScale:
       for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
-        if (!kinematic) for (Reaction& r : grid) r.timing *= value;
+        if (!kinematic)
+          for (Reaction& r : grid) r.timing *= value;
       });
       break;
     case ModelParameter::kHrtShift:
       for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
-        if (!kinematic) for (Reaction& r : grid) r.timing += value;
+        if (!kinematic)
+          for (Reaction& r : grid) r.timing += value;
       });
       break;
     case ModelParameter::kMarkkulaAlpha:
       for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
-        if (kinematic) for (Reaction& r : grid) r.timing *= value;
+        if (kinematic)
+          for (Reaction& r : grid) r.timing *= value;
       });
       break;
     case ModelParameter::kDecelScale:
@@ -384,7 +388,8 @@ BehaviourModel varied_model(const BehaviourModel& model, ModelParameter paramete
     case ModelParameter::kInattentiveShare:
       if (value == model.inattentive.weight) break;
       for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool) {
-        grid = inattentive_mixture(attentive_part(model, grid), value, model.inattentive.extra_delay, false);
+        grid = inattentive_mixture(attentive_part(model, grid), value,
+                                   model.inattentive.extra_delay, false);
       });
       if (!scope.responder && !scope.group) out.inattentive.weight = value;
       break;
@@ -410,14 +415,16 @@ BehaviourModel varied_model(const BehaviourModel& model, ModelParameter paramete
   return out;
 }
 
-BehaviourModel inattentive_carrier(const BehaviourModel& model) {
+std::optional<BehaviourModel> inattentive_carrier(const BehaviourModel& model) {
   const double w = model.inattentive.weight;
-  if (w > 0 && w < 1) return model;
+  if (w > 0 && w < 1) return std::nullopt;
   BehaviourModel out = model;
   for_each_grid(out, {}, [&](std::vector<Reaction>& grid, bool) {
-    grid = inattentive_mixture(attentive_part(model, grid), 0.5, model.inattentive.extra_delay, true);
+    // At share 0 the grid is the attentive block; at 1 the delayed blocks.
+    grid = inattentive_mixture(attentive_part(model, grid), w == 0 ? 1.0 : 0.0,
+                               model.inattentive.extra_delay, false);
   });
-  out.inattentive.weight = 0.5;
+  out.inattentive.weight = w == 0 ? 1.0 : 0.0;
   return out;
 }
 

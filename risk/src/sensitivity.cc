@@ -25,7 +25,8 @@ SweepPoint point_at(double value, double model_value) {
 }
 
 RolloutOutcome relevelled(RolloutOutcome o, const SeverityThresholds* thresholds, bool vru) {
-  if (thresholds && o.collision) o.level = collision_level(vru, o.contact_speed, o.delta_v, *thresholds);
+  if (thresholds && o.collision)
+    o.level = collision_level(vru, o.contact_speed, o.delta_v, *thresholds);
   return o;
 }
 
@@ -72,7 +73,7 @@ struct SensitivitySweep::Prepared {
   std::vector<SeverityThresholds> thresholds;
   /// Per evaluation point of a severity-only variation: its index in severities_.
   std::vector<std::size_t> severity;
-  /// The inattentive share's carrier (inattentive_carrier) when it is not the model itself.
+  /// The inattentive share's missing component (inattentive_carrier).
   std::optional<BehaviourModel> carrier;
 };
 
@@ -105,17 +106,16 @@ SensitivitySweep::SensitivitySweep(const BehaviourModel& model, std::vector<Vari
     points.push_back(&result.above);
     for (const SweepPoint* p : points) {
       const bool full = !p->model_value && result.method == Rescoring::kKernel;
-      prepared.models.push_back(full ? std::optional(varied_model(model, variation.parameter,
-                                                                  p->value))
-                                     : std::nullopt);
+      prepared.models.push_back(
+          full ? std::optional(varied_model(model, variation.parameter, p->value)) : std::nullopt);
       const SeverityConfig severity =
           varied_model(severity_only, variation.parameter, p->value).severity;
       prepared.thresholds.push_back(severity.thresholds);
       prepared.severity.push_back(severities_.size());
       if (result.method == Rescoring::kSeverity) severities_.push_back(severity);
     }
-    if (result.method == Rescoring::kReweight && variation.parameter == ModelParameter::kInattentiveShare &&
-        (model.inattentive.weight == 0 || model.inattentive.weight == 1)) {
+    if (result.method == Rescoring::kReweight &&
+        variation.parameter == ModelParameter::kInattentiveShare) {
       prepared.carrier = inattentive_carrier(model);
     }
     result.variation = std::move(variation);
@@ -159,11 +159,11 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
   ++result.conflicts_in_scope;
   const bool vru = has_vru(conflict);
   const bool share = result.variation.parameter == ModelParameter::kInattentiveShare;
-  std::optional<ConflictScore> carrier_score;
+  std::optional<ConflictScore> joined;
   if (result.method == Rescoring::kReweight && share && prepared.carrier) {
-    carrier_score = score_conflict(conflict, *prepared.carrier, options_.score, true);
+    joined = all_share_rollouts(model_, prepared.carrier, conflict, base, options_.score);
   }
-  const ConflictScore& carrier = carrier_score ? *carrier_score : base;
+  const ConflictScore& carrier = joined ? *joined : base;
   for (std::size_t k = 0; k < points.size(); ++k) {
     SweepPoint& p = *points[k];
     if (p.model_value) {
@@ -182,6 +182,22 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
       p.totals.add(reweighted_score(carrier, &weights, nullptr, vru));
     }
   }
+}
+
+ConflictScore all_share_rollouts(const BehaviourModel& model,
+                                 const std::optional<BehaviourModel>& carrier,
+                                 const ConflictCase& conflict, const ConflictScore& base,
+                                 const ScoreOptions& options) {
+  if (!carrier) return base;
+  ScoreOptions plain = options;
+  plain.also_severities = {};
+  const ConflictScore missing = score_conflict(conflict, *carrier, plain, true);
+  ConflictScore joined = base;
+  const bool attentive_missing = model.inattentive.weight == 1;
+  joined.rollouts = attentive_missing ? missing.rollouts : base.rollouts;
+  const std::vector<ScoredRollout>& rest = attentive_missing ? base.rollouts : missing.rollouts;
+  joined.rollouts.insert(joined.rollouts.end(), rest.begin(), rest.end());
+  return joined;
 }
 
 double level_total(const SweepTotals& totals, std::size_t which) {

@@ -64,15 +64,15 @@ class SensitivityCli : public ::testing::Test {
     inputs.scenes = kExamples + "scenes.csv";
     inputs.meta = kExamples + "meta.csv";
     std::vector<sb::ConflictRecord> records;
-    sb::score_scenes(inputs, [&](const fraccol::risk::ConflictCase& c,
-                                 const fraccol::risk::ConflictScore& s,
-                                 const fraccol::risk::SceneMeta*) {
-      sb::ConflictRecord r;
-      r.scene_id = c.scene_id;
-      r.conflict = c;
-      r.score = s;
-      records.push_back(r);
-    });
+    sb::score_scenes(
+        inputs, [&](const fraccol::risk::ConflictCase& c, const fraccol::risk::ConflictScore& s,
+                    const fraccol::risk::SceneMeta*) {
+          sb::ConflictRecord r;
+          r.scene_id = c.scene_id;
+          r.conflict = c;
+          r.score = s;
+          records.push_back(r);
+        });
     sb::RunInfo info;
     info.run_id = "examples-s1";
     info.scenario = "examples";
@@ -123,13 +123,12 @@ TEST_F(SensitivityCli, TheModelsValuesReproduceFraccolScoreOnScenes) {
 
 TEST_F(SensitivityCli, TheModelsValuesReproduceTheCorpusAndItsExport) {
   const fs::path run_dir = corpus_dir();
-  const std::string exported = " --scenes " + (dir_ / "e.csv").string() + " --meta " +
-                               (dir_ / "em.csv").string();
+  const std::string exported =
+      " --scenes " + (dir_ / "e.csv").string() + " --meta " + (dir_ / "em.csv").string();
   ASSERT_EQ(run("export " + run_dir.string() + exported), 0) << err();
   ASSERT_EQ(run("score" + exported + " --json --out " + (dir_ / "r.csv").string()), 0) << err();
   const json score = json::parse(slurp(dir_ / "stdout.txt"));
-  ASSERT_EQ(run("sensitivity " + run_dir.string() + kVaries + " --out " + (dir_ / "s").string()),
-            0)
+  ASSERT_EQ(run("sensitivity " + run_dir.string() + kVaries + " --out " + (dir_ / "s").string()), 0)
       << err();
   const json doc = out_json("s");
   EXPECT_EQ(doc["source"]["corpus"], (run_dir / "corpus.sqlite").string());
@@ -138,9 +137,8 @@ TEST_F(SensitivityCli, TheModelsValuesReproduceTheCorpusAndItsExport) {
 
 TEST_F(SensitivityCli, NoReweightGivesTheSameNumbers) {
   ASSERT_EQ(run("sensitivity " + kScenes + kVaries + " --out " + (dir_ / "a").string()), 0);
-  ASSERT_EQ(run("sensitivity " + kScenes + kVaries + " --no-reweight --out " +
-                (dir_ / "b").string()),
-            0);
+  ASSERT_EQ(
+      run("sensitivity " + kScenes + kVaries + " --no-reweight --out " + (dir_ / "b").string()), 0);
   json a = out_json("a"), b = out_json("b");
   int reweighted = 0;
   for (std::size_t i = 0; i < a["variations"].size(); ++i) {

@@ -15,7 +15,8 @@ namespace fraccol::risk {
 namespace {
 
 const BehaviourModel& default_model() {
-  static const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  static const BehaviourModel model =
+      parse_behaviour_model(default_model_yaml(), "<default model>");
   return model;
 }
 
@@ -52,13 +53,14 @@ TEST(ModelPrior, ReadsEveryFamily) {
 }
 
 TEST(ModelPrior, AnUnknownParameterNamesItsLineAndKey) {
-  expect_bad("draws: 5\nparameters:\n  hrt_scal: {uniform: [0.9, 1.1]}\n", 3,
-             "parameters.hrt_scal", "did you mean 'hrt_scale'?");
+  expect_bad("draws: 5\nparameters:\n  hrt_scal: {uniform: [0.9, 1.1]}\n", 3, "parameters.hrt_scal",
+             "did you mean 'hrt_scale'?");
 }
 
 TEST(ModelPrior, ANonPositiveSigmaIsNotProper) {
-  expect_bad("draws: 5\nparameters:\n  decel_scale:\n    normal: [1.0, 0.0]\n    clip: [0.5, 1.5]\n",
-             4, "parameters.decel_scale.normal", "sigma must be > 0");
+  expect_bad(
+      "draws: 5\nparameters:\n  decel_scale:\n    normal: [1.0, 0.0]\n    clip: [0.5, 1.5]\n", 4,
+      "parameters.decel_scale.normal", "sigma must be > 0");
 }
 
 TEST(ModelPrior, AUniformNeedsLoBelowHi) {
@@ -87,11 +89,12 @@ TEST(ModelPrior, DrawsAndParametersAreRequired) {
 }
 
 TEST(ModelPrior, TwoFamiliesOrOverlappingScopesAreRefused) {
-  expect_bad("draws: 3\nparameters:\n  hrt_scale: {uniform: [0.9, 1.1], lognormal: [0, 0.1]}\n",
-             3, "parameters.hrt_scale", "exactly one of");
-  expect_bad("draws: 3\nparameters:\n  hrt_scale@passenger: {uniform: [0.9, 1.1]}\n"
-             "  hrt_scale@*/rear_end: {uniform: [0.9, 1.1]}\n",
-             4, "parameters.hrt_scale@*/rear_end", "both cover some conflicts");
+  expect_bad("draws: 3\nparameters:\n  hrt_scale: {uniform: [0.9, 1.1], lognormal: [0, 0.1]}\n", 3,
+             "parameters.hrt_scale", "exactly one of");
+  expect_bad(
+      "draws: 3\nparameters:\n  hrt_scale@passenger: {uniform: [0.9, 1.1]}\n"
+      "  hrt_scale@*/rear_end: {uniform: [0.9, 1.1]}\n",
+      4, "parameters.hrt_scale@*/rear_end", "both cover some conflicts");
 }
 
 TEST(ModelPrior, DrawsAreSeededAndInsideTheirSupport) {

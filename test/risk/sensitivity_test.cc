@@ -48,7 +48,8 @@ std::string fixed_model(double inattentive_share) {
 )";
   return "inattentive: {weight: " + std::to_string(inattentive_share) +
          ", extra_delay: {lognormal: [-0.24, 0.5], clip: [0.1, 3.0], bins: 3}}\n"
-         "responders:\n  passenger:" + group + "  pedestrian:" + group + "  bicycle:" + group;
+         "responders:\n  passenger:" +
+         group + "  pedestrian:" + group + "  bicycle:" + group;
 }
 
 Variation vary(const std::string& text) { return parse_variation(text); }
@@ -59,7 +60,8 @@ SweepTotals sweep_one(const BehaviourModel& model, const std::vector<ConflictCas
   SensitivityOptions options;
   options.reweight = reweight;
   SensitivitySweep sweep(model, {vary(text)}, options);
-  for (const ConflictCase& c : conflicts) sweep.add(c, score_conflict(c, model, sweep.base_options(), true));
+  for (const ConflictCase& c : conflicts)
+    sweep.add(c, score_conflict(c, model, sweep.base_options(), true));
   if (results) *results = sweep.results();
   return sweep.base();
 }
@@ -99,7 +101,8 @@ std::vector<ConflictCase> mixed_conflicts() {
 }
 
 void expect_same(const SweepTotals& a, const SweepTotals& b, const std::string& what) {
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(a.fc.by_level[i], b.fc.by_level[i]) << what << " level " << i;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(a.fc.by_level[i], b.fc.by_level[i]) << what << " level " << i;
   EXPECT_EQ(a.unresolved, b.unresolved) << what;
   EXPECT_EQ(a.injury_risk, b.injury_risk) << what;
 }
@@ -120,7 +123,8 @@ TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
   EXPECT_EQ(r[0].method, Rescoring::kReweight);
   // At w0 = 0 the probe below is not admissible: a forward difference, slope 0.5, and no
   // elasticity (v0 = 0).
-  const Elasticity e = elasticity(r[0], sweep_one(model, {worked_rear_end()}, "hrt_scale=1:2:2"), 3);
+  const Elasticity e =
+      elasticity(r[0], sweep_one(model, {worked_rear_end()}, "hrt_scale=1:2:2"), 3);
   ASSERT_TRUE(e.slope);
   EXPECT_NEAR(*e.slope, 0.5, 1e-12);
   EXPECT_FALSE(e.central);
@@ -165,12 +169,16 @@ TEST(Sensitivity, ThresholdsReLevelTheStoredDeltaV) {
 // alone, on the model's own rollouts) against scoring the changed model in full.
 TEST(Sensitivity, ReweightingEqualsFullRescoringForEveryWeightOnlyChange) {
   const std::vector<ConflictCase> conflicts = mixed_conflicts();
-  const std::vector<std::string> texts = {
-      "inattentive_share=0:1:6",         "inattentive_share@passenger=0.1:0.9:3",
-      "l0_threshold=8:30:7",             "l1_threshold=2:18:5",
-      "vru_l0_threshold=6:30:5",         "vru_l1_threshold=1:14:5",
-      "l0_threshold@*/rear_end=10:25:4", "restitution=0:1:5", "mu=0:2:5",
-      "mu@pedestrian=0.1:1:3"};
+  const std::vector<std::string> texts = {"inattentive_share=0:1:6",
+                                          "inattentive_share@passenger=0.1:0.9:3",
+                                          "l0_threshold=8:30:7",
+                                          "l1_threshold=2:18:5",
+                                          "vru_l0_threshold=6:30:5",
+                                          "vru_l1_threshold=1:14:5",
+                                          "l0_threshold@*/rear_end=10:25:4",
+                                          "restitution=0:1:5",
+                                          "mu=0:2:5",
+                                          "mu@pedestrian=0.1:1:3"};
   for (double share : {0.0, 0.3, 1.0}) {
     const BehaviourModel model = parse_behaviour_model(fixed_model(share), "fixed.yaml");
     for (const std::string& text : texts) {
@@ -216,12 +224,19 @@ TEST(Sensitivity, EverySweepHoldsThePlainScoreAtTheModelsValues) {
   for (const ConflictCase& c : conflicts) plain.add(score_conflict(c, model, {}), std::nullopt);
   // Every parameter, each range holding the model's value (inexactly: 0.7 + 0.3·i/… and
   // the like, snapped to it).
-  const std::vector<std::string> texts = {
-      "hrt_scale=0.7:1.3:7",      "hrt_shift=-0.1:0.1:3",     "decel_scale=0.4:1.3:10",
-      "jerk_scale=0.1:1.3:5",     "inattentive_share=0:0.3:4", "markkula_alpha=0.7:1.3:3",
-      "restitution=0.0:0.3:4",    "mu=0.2:0.8:3",              "l0_threshold=14:26:7",
-      "l1_threshold=3:9:7",       "vru_l0_threshold=10:20:3",  "vru_l1_threshold=2:8:7",
-      "hrt_scale@passenger/crossing=0.1:1.9:19"};
+  const std::vector<std::string> texts = {"hrt_scale=0.7:1.3:7",
+                                          "hrt_shift=-0.1:0.1:3",
+                                          "decel_scale=0.4:1.3:10",
+                                          "jerk_scale=0.1:1.3:5",
+                                          "inattentive_share=0:0.3:4",
+                                          "markkula_alpha=0.7:1.3:3",
+                                          "restitution=0.0:0.3:4",
+                                          "mu=0.2:0.8:3",
+                                          "l0_threshold=14:26:7",
+                                          "l1_threshold=3:9:7",
+                                          "vru_l0_threshold=10:20:3",
+                                          "vru_l1_threshold=2:8:7",
+                                          "hrt_scale@passenger/crossing=0.1:1.9:19"};
   for (const std::string& text : texts) {
     std::vector<VariationResult> r;
     const SweepTotals base = sweep_one(model, conflicts, text, &r);

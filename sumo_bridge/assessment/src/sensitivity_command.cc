@@ -4,18 +4,18 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
-#include "fraccol/risk/conflict_analysis.h"
-#include "fraccol/risk/error.h"
-#include "fraccol/risk/model_prior.h"
-#include "fraccol/risk/sensitivity.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/corpus.h"
 #include "fraccol/corpus/results_csv.h"
 #include "fraccol/corpus/run_outputs.h"
 #include "fraccol/offline/score_command.h"
+#include "fraccol/risk/conflict_analysis.h"
+#include "fraccol/risk/error.h"
+#include "fraccol/risk/model_prior.h"
+#include "fraccol/risk/sensitivity.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -117,7 +117,9 @@ ordered_json variation_json(const risk::VariationResult& r, const risk::SweepTot
           {"elasticity",
            {{"below", point_json(r.below)},
             {"above", point_json(r.above)},
-            {"difference", !e.slope ? "none" : e.central ? "central" : "one-sided"},
+            {"difference", !e.slope    ? "none"
+                           : e.central ? "central"
+                                       : "one-sided"},
             {"slope", optional_levels(r, base, false)},
             {"elasticity", optional_levels(r, base, true)}}},
           {"swing", swing},
@@ -277,18 +279,18 @@ std::string run_sensitivity(const SensitivityArgs& args) {
   AtomicFile csv(args.out / kCsvName);
   write_csv(csv.stream(), sweep);
   AtomicFile json(args.out / kJsonName);
-  json.stream() << sensitivity_json(args, sweep, order, prior ? &*prior : nullptr).dump(2)
-                << '\n';
+  json.stream() << sensitivity_json(args, sweep, order, prior ? &*prior : nullptr).dump(2) << '\n';
   csv.commit();
   json.commit();
   std::string text = tornado_text(sweep, order);
   if (prior) {
     const ordered_json fc = prior_json(*prior)["fc"];
-    text += fmt::format("prior {} ({} drawn models): sum of fc median {} [90 %: {}, {}], L0 median {} "
-                        "[{}, {}]\n",
-                        prior->prior().file, prior->prior().draws, fc["total"]["median"].dump(),
-                        fc["total"]["q05"].dump(), fc["total"]["q95"].dump(),
-                        fc["L0"]["median"].dump(), fc["L0"]["q05"].dump(), fc["L0"]["q95"].dump());
+    text += fmt::format(
+        "prior {} ({} drawn models): sum of fc median {} [90 %: {}, {}], L0 median {} "
+        "[{}, {}]\n",
+        prior->prior().file, prior->prior().draws, fc["total"]["median"].dump(),
+        fc["total"]["q05"].dump(), fc["total"]["q95"].dump(), fc["L0"]["median"].dump(),
+        fc["L0"]["q05"].dump(), fc["L0"]["q95"].dump());
   }
   return text;
 }

@@ -73,8 +73,7 @@ struct Variation {
 
 /// `PARAM[@TYPE[/GROUP]]` into `parameter` and `scope`; what is wrong with it otherwise
 /// ("" when nothing is): an unknown parameter, type or group, with the nearest name.
-std::string parse_target(std::string_view target, ModelParameter& parameter,
-                         ParameterScope& scope);
+std::string parse_target(std::string_view target, ModelParameter& parameter, ParameterScope& scope);
 
 /// Parses `PARAM[@TYPE[/GROUP]]=LO:HI:N` (TYPE and GROUP as the model file spells them,
 /// `*` for any). InputError with field `field` quoting the text on an unknown parameter,
@@ -109,16 +108,16 @@ void check_variation(const BehaviourModel& model, const Variation& variation,
 BehaviourModel varied_model(const BehaviourModel& model, ModelParameter parameter, double value,
                             const ParameterScope& scope = {});
 
-/// The model itself when its inattentive share is strictly between 0 and 1, else the model
-/// at share 1/2: a model whose grids hold every point that any share weighs (the attentive
-/// block, then one block per extra-delay bin), so that every share is a reweighting of its
-/// rollouts' outcomes.
-BehaviourModel inattentive_carrier(const BehaviourModel& model);
+/// When the model's inattentive share is 0 or 1 its grids lack one component of the
+/// mixture: the model whose grids hold only that component (the delayed blocks at share 0,
+/// the attentive block at share 1), so that scoring it adds the points every other share
+/// weighs; nullopt when the share is strictly between 0 and 1 (every point is there).
+std::optional<BehaviourModel> inattentive_carrier(const BehaviourModel& model);
 
-/// The weights under the inattentive share `w` of the points of the carrier's grid made from
-/// `grid` (a grid of `model`, fixed or kinematic), zero where a component has no weight:
-/// the same numbers, in the same order, as varied_model(model, share, w) gives to the
-/// points it has.
+/// The weights under the inattentive share `w` of the mixture's every point made from `grid`
+/// (a grid of `model`, fixed or kinematic) — the attentive block, then one block per
+/// extra-delay bin —, zero where a component has no weight: the same numbers, in the same
+/// order, as varied_model(model, share, w) gives to the points it has.
 std::vector<double> mixture_weights(const BehaviourModel& model, const std::vector<Reaction>& grid,
                                     double w);
 

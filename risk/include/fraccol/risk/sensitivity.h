@@ -22,9 +22,9 @@ namespace fraccol::risk {
 
 /// Sums over conflicts of what a score gives per level.
 struct SweepTotals {
-  LevelSums fc;               ///< Σ P(Lx)
-  double unresolved = 0;      ///< Σ p_unresolved
-  double injury_risk = 0;     ///< Σ expected injury risk
+  LevelSums fc;            ///< Σ P(Lx)
+  double unresolved = 0;   ///< Σ p_unresolved
+  double injury_risk = 0;  ///< Σ expected injury risk
   void add(const ConflictScore& score);
   void add(const SeverityVariantScore& score);
 };
@@ -116,6 +116,15 @@ double swing(const VariationResult& result, std::size_t which);
 /// The tornado: indices of `results` by decreasing swing of Σ fc, ties by the swing of
 /// Σ P(L0), then in the order given.
 std::vector<std::size_t> tornado_order(const std::vector<VariationResult>& results);
+
+/// The model's rollouts of a conflict at every point of the inattentive mixture (attentive
+/// block, then the delayed blocks; mixture_weights' layout): `base` (the model's own score,
+/// rollouts kept) joined with the missing component's rollouts, scored under `carrier`
+/// (inattentive_carrier); `base` itself when there is no carrier.
+ConflictScore all_share_rollouts(const BehaviourModel& model,
+                                 const std::optional<BehaviourModel>& carrier,
+                                 const ConflictCase& conflict, const ConflictScore& base,
+                                 const ScoreOptions& options);
 
 /// The score of a conflict from the stored outcomes of `rollouts` (score_conflict with
 /// keep_rollouts) with each grid point weighing `weights[i]` (nullopt: its own weight) and,

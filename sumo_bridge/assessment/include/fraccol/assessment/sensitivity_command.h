@@ -23,10 +23,10 @@ struct SensitivityArgs {
   std::optional<std::filesystem::path> meta;    ///< … with its meta CSV
   std::optional<std::filesystem::path> model;   ///< nullopt: the embedded default model
   risk::ScoreOptions options;
-  std::vector<std::string> vary;  ///< `PARAM[@TYPE[/GROUP]]=LO:HI:N`, each as given
+  std::vector<std::string> vary;               ///< `PARAM[@TYPE[/GROUP]]=LO:HI:N`, each as given
   std::optional<std::filesystem::path> prior;  ///< --prior FILE (risk/model_prior.h)
-  bool reweight = true;           ///< false: --no-reweight, every value scored in full
-  std::filesystem::path out;      ///< output directory
+  bool reweight = true;                        ///< false: --no-reweight, every value scored in full
+  std::filesystem::path out;                   ///< output directory
 };
 
 /// The parameters `--vary` accepts, one line each with what a change of it costs (for
@@ -35,8 +35,8 @@ std::string sensitivity_parameters_text();
 
 /// Runs the sweeps and writes DIR/sensitivity.csv and DIR/sensitivity.json. Returns the
 /// tornado as a table for standard output. risk::InputError (exit 2) on a bad --vary (naming
-/// it and its text) or prior (its file, line and key), neither of them, both or neither of DIR and --scenes, --meta without --scenes, or bad
-/// input files; nothing is written then.
+/// it and its text) or prior (its file, line and key), neither of them, both or neither of DIR and
+/// --scenes, --meta without --scenes, or bad input files; nothing is written then.
 std::string run_sensitivity(const SensitivityArgs& args);
 
 }  // namespace fraccol::sumo_bridge
