@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The offline commands do not load libsumo: each of `fraccol score`, `impact`, `verify`,
-# `compare`, `merge`, `export` and `report` runs on real inputs under LD_DEBUG=libs (the
+# `compare`, `merge`, `export`, `report` and `sensitivity` runs on real inputs under LD_DEBUG=libs (the
 # dynamic loader names every library it loads, on stderr), and no line may name libsumo.
 # The control: `fraccol run` (handed to fraccol-sumo) must name it, so the check can fail.
 # Usage: offline_without_libsumo.sh FRACCOL SOURCE_DIR LIBSUMO_FILE_NAME
@@ -52,6 +52,7 @@ offline=(
   "merge merge $work/run --out $work/merged"
   "export export $work/run --scenes $work/scenes.csv --meta $work/meta.csv"
   "report report $work/run"
+  "sensitivity sensitivity $work/run --vary hrt_scale=0.9:1.1:3 --out $work/sensitivity"
 )
 for line in "${offline[@]}"; do
   read -r -a args <<<"$line"
