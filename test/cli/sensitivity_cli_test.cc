@@ -230,6 +230,8 @@ TEST_F(SensitivityCli, EitherADirectoryOrScenes) {
                 (dir_ / "o").string()),
             2);
   EXPECT_NE(err().find("no corpus"), std::string::npos) << err();
+  EXPECT_EQ(run("sensitivity " + kScenes + " --out " + (dir_ / "o").string()), 2);
+  EXPECT_NE(err().find("field '--vary': give at least one --vary"), std::string::npos) << err();
   EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
 

@@ -176,5 +176,40 @@ TEST(ModelPrior, ARescoredDrawEqualsScoringItsModelInFull) {
       false);
 }
 
+TEST(ModelPrior, AScopedEntryChangesOnlyTheConflictsItCovers) {
+  // l0_threshold@passenger/rear_end re-levels the rear-ends only; decel_scale@bicycle covers
+  // no conflict here (every responder is a car).
+  const ModelPrior prior = parse(
+      "draws: 5\nparameters:\n  l0_threshold@passenger/rear_end: {uniform: [8, 14]}\n");
+  const ModelPrior none = parse(
+      "draws: 3\nparameters:\n  decel_scale@bicycle: {uniform: [0.5, 0.9]}\n");
+  std::vector<ConflictCase> conflicts;
+  test::RearEndSpec r;
+  r.gap = 12;
+  r.lead_speed = 0;
+  conflicts.push_back(test::rear_end(r));
+  test::CrossingSpec c;
+  c.offset = 0.2;
+  conflicts.push_back(test::crossing(c));
+  PriorSweep scoped(default_model(), prior, {}), out_of_scope(default_model(), none, {});
+  std::vector<ConflictScore> base;
+  for (const ConflictCase& conflict : conflicts) {
+    base.push_back(score_conflict(conflict, default_model(), {}, true));
+    scoped.add(conflict, base.back());
+    out_of_scope.add(conflict, base.back());
+  }
+  LevelSums plain;
+  for (const ConflictScore& b : base) plain.add(b.pmf);
+  for (const LevelSums& s : out_of_scope.sums()) EXPECT_EQ(s.by_level, plain.by_level);
+  for (std::size_t d = 0; d < prior.draws; ++d) {
+    const BehaviourModel m =
+        varied_model(default_model(), ModelParameter::kL0Threshold, scoped.values()[d][0]);
+    LevelSums expected;
+    expected.add(score_conflict(conflicts[0], m, {}).pmf);
+    expected.add(base[1].pmf);
+    EXPECT_EQ(scoped.sums()[d].by_level, expected.by_level) << d;
+  }
+}
+
 }  // namespace
 }  // namespace fraccol::risk
