@@ -109,6 +109,10 @@ if(FRACCOL_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/offline_without_libsumo.sh
             $<TARGET_FILE:fraccol> ${PROJECT_SOURCE_DIR} ${libsumo_name})
   set_tests_properties(offline_without_libsumo PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+  # scripts/report/sensitivity.py on a real `fraccol sensitivity` result.
+  add_test(NAME sensitivity_figures
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_figures_test.sh
+            $<TARGET_FILE:fraccol> ${PROJECT_SOURCE_DIR})
   # A 4-task Slurm job array on a private single-node cluster against a local --jobs 2 sweep;
   # skipped (77) without root, slurm-wlm or munge.
   add_test(NAME slurm_array
