@@ -6,6 +6,7 @@ fraccol_add_room(assessment
     src/budget.cc
     src/compare_command.cc
     src/junit.cc
+    src/prior_comparison.cc
     src/sensitivity_command.cc
     src/verify_checks.cc
     src/verify_command.cc

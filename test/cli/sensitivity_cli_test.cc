@@ -55,9 +55,11 @@ class SensitivityCli : public ::testing::Test {
     EXPECT_FALSE(fs::exists(dir_ / "out")) << text;
   }
 
-  // A run directory whose corpus holds the example scenes as scored by the default model.
-  fs::path corpus_dir() {
-    const fs::path run = dir_ / "run";
+  // A run directory whose corpus holds the example scenes as scored by the default model
+  // (all but the first `skip`), as one run of scenario "examples", seed 1, of `release`.
+  fs::path corpus_dir(const std::string& name = "run", std::size_t skip = 0,
+                      const std::string& release = "") {
+    const fs::path run = dir_ / name;
     fs::create_directories(run);
     namespace sb = fraccol::sumo_bridge;
     sb::ScoreInputs inputs;
@@ -67,6 +69,10 @@ class SensitivityCli : public ::testing::Test {
     sb::score_scenes(
         inputs, [&](const fraccol::risk::ConflictCase& c, const fraccol::risk::ConflictScore& s,
                     const fraccol::risk::SceneMeta*) {
+          if (skip > 0) {
+            --skip;
+            return;
+          }
           sb::ConflictRecord r;
           r.scene_id = c.scene_id;
           r.conflict = c;
@@ -74,8 +80,10 @@ class SensitivityCli : public ::testing::Test {
           records.push_back(r);
         });
     sb::RunInfo info;
-    info.run_id = "examples-s1";
+    info.run_id = release.empty() ? "examples-s1" : "examples-" + release + "-s1";
     info.scenario = "examples";
+    info.release = release;
+    info.seed = 1;
     info.complete = true;
     sb::Corpus(run / "corpus.sqlite").add_run(info, records);
     return run;
@@ -218,6 +226,59 @@ TEST_F(SensitivityCli, ABadPriorNamesItsFileLineAndKey) {
             std::string::npos)
       << err();
   EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+TEST_F(SensitivityCli, CompareUnderAPriorCountsTheModelsUnderWhichBIsWorse) {
+  // B holds every example conflict, A all but the first: under each drawn model B − A is the
+  // first conflict's Σ, which a sensitivity run on that conflict alone gives per draw.
+  const fs::path a = corpus_dir("a", 1, "a"), b = corpus_dir("b", 0, "b");
+  const fs::path prior = dir_ / "prior.yaml";
+  std::ofstream(prior) << "draws: 30\nseed: 5\nparameters:\n"
+                          "  l0_threshold: {uniform: [10, 30]}\n"
+                          "  inattentive_share: {uniform: [0, 0.4]}\n";
+  ASSERT_EQ(run("compare " + a.string() + " " + b.string() + " --prior " + prior.string() +
+                " --json " + (dir_ / "c.json").string()),
+            0)
+      << err();
+  const json p = json::parse(slurp(dir_ / "c.json"))["prior"];
+  EXPECT_EQ(p["draws"], 30);
+  EXPECT_EQ(p["method"], "reweight");
+  EXPECT_NE(slurp(dir_ / "stdout.txt").find("B worse under"), std::string::npos);
+  // The first conflict alone, as its own scene file.
+  std::ifstream scenes(kExamples + "scenes.csv"), meta(kExamples + "meta.csv");
+  std::string line, header;
+  std::getline(scenes, header);
+  std::ofstream one(dir_ / "s1.csv");
+  one << header << '\n';
+  std::getline(scenes, line);
+  const std::string id = line.substr(0, line.find(','));
+  do {
+    if (line.rfind(id + ",", 0) == 0) one << line << '\n';
+  } while (std::getline(scenes, line));
+  one.close();
+  std::getline(meta, header);
+  std::ofstream m1(dir_ / "m1.csv");
+  m1 << header << '\n';
+  while (std::getline(meta, line)) {
+    if (line.rfind(id + ",", 0) == 0) m1 << line << '\n';
+  }
+  m1.close();
+  ASSERT_EQ(run("sensitivity --scenes " + (dir_ / "s1.csv").string() + " --meta " +
+                (dir_ / "m1.csv").string() + " --prior " + prior.string() + " --out " +
+                (dir_ / "s").string()),
+            0)
+      << err();
+  const json alone = out_json("s")["prior"]["fc"];
+  for (const char* level : {"L0", "L1", "L2", "total"}) {
+    for (const char* q : {"median", "q05", "q95"}) {
+      EXPECT_NEAR(p["difference"][level][q].get<double>(), alone[level][q].get<double>(), 1e-9)
+          << level << " " << q;
+    }
+  }
+  ASSERT_GT(alone["total"]["q05"].get<double>(), 0);  // so B is worse under every model
+  EXPECT_EQ(p["b_worse_share"]["total"], 1.0);
+  EXPECT_EQ(run("compare " + a.string() + " " + b.string() + " --model x.yaml"), 2);
+  EXPECT_NE(err().find("field '--model'"), std::string::npos) << err();
 }
 
 TEST_F(SensitivityCli, EitherADirectoryOrScenes) {

@@ -14,6 +14,7 @@
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/corpus.h"
 #include "fraccol/corpus/run_outputs.h"
+#include "fraccol/assessment/prior_comparison.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -289,14 +290,27 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   const std::vector<RunFc> b =
       runs_of_release(read_run_fcs(corpus_in(dir_b)), args.release_b, dir_b.string(),
                       "--release-b");
+  if (args.model && !args.prior) {
+    throw InputError("<command line>", 0, "--model",
+                     "--model names the model a --prior varies; give --prior too");
+  }
   const Comparison c = compare_runs(a, b, args.bootstrap, args.a.string(), dir_b.string());
+  std::optional<PriorComparison> prior;
+  if (args.prior) {
+    prior = compare_under_prior(c, corpus_in(args.a), corpus_in(dir_b), *args.prior, args.model);
+  }
   print_side(out, "A", c, true, args.a);
   print_side(out, "B", c, false, dir_b);
   if (!c.only_a.empty()) out << "only in A (left out): " << run_list(c.only_a) << '\n';
   if (!c.only_b.empty()) out << "only in B (left out): " << run_list(c.only_b) << '\n';
   print_levels(out, c, args.bootstrap);
   print_worse(out, c);
-  if (args.json) write_summary_json(*args.json, comparison_json(c, args));
+  if (prior) out << prior_comparison_text(*prior);
+  if (args.json) {
+    nlohmann::ordered_json doc = comparison_json(c, args);
+    if (prior) doc["prior"] = prior_comparison_json(*prior);
+    write_summary_json(*args.json, doc);
+  }
   return 0;
 }
 

@@ -21,6 +21,11 @@ Subcommand add_compare(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--seed", compare->bootstrap.seed, "Bootstrap seed")->capture_default_str();
   cmd->add_option("--json", compare->json, "Also write the comparison as JSON here");
+  cmd->add_option("--prior", compare->prior,
+                  "Prior YAML (as sensitivity --prior): re-score the paired runs under every "
+                  "drawn model; the share of models under which B is worse, per level");
+  cmd->add_option("--model", compare->model,
+                  "Behaviour model the --prior varies (default: embedded)");
   return {cmd, [compare] { return sumo_bridge::run_compare(*compare, std::cout); }};
 }
 

@@ -33,6 +33,9 @@ struct CompareArgs {
   std::optional<std::string> release_a, release_b;
   BootstrapOptions bootstrap;  ///< --resamples, --seed (level 0.95)
   std::optional<std::filesystem::path> json;  ///< --json FILE
+  /// --prior FILE: also re-score the paired runs under every drawn model (prior_comparison.h)
+  std::optional<std::filesystem::path> prior;
+  std::optional<std::filesystem::path> model;  ///< --model, the model the prior varies
 };
 
 /// One run's fractional collisions as compare needs them.
