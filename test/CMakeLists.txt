@@ -39,6 +39,8 @@ if(FRACCOL_BUILD_TESTS)
   fraccol_add_test(calibration_test risk/calibration_test.cc)
   fraccol_add_test(kernel_test risk/kernel_test.cc risk/scene_builders.cc)
   fraccol_add_test(scorer_test risk/scorer_test.cc risk/scene_builders.cc)
+  fraccol_add_test(sensitivity_test risk/sensitivity_test.cc risk/scene_builders.cc)
+  fraccol_add_test(model_prior_test risk/model_prior_test.cc risk/scene_builders.cc)
   fraccol_add_test(conflict_detector_test risk/conflict_detector_test.cc)
   fraccol_add_test(road_path_test risk/road_path_test.cc)
   fraccol_add_test(trajectory_store_test risk/trajectory_store_test.cc)
@@ -96,6 +98,9 @@ if(FRACCOL_BUILD_TESTS)
   target_include_directories(calibrate_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(calibrate_test fraccol)
   fraccol_add_test(rigid_motion_test cli/rigid_motion_test.cc)
+  fraccol_add_room_test(sensitivity_cli_test cli/sensitivity_cli_test.cc ROOMS corpus offline)
+  target_link_libraries(sensitivity_cli_test PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(sensitivity_cli_test fraccol)
   add_dependencies(rigid_motion_test fraccol)
   # Every #include and link line of risk/ and sumo_bridge/ against the README's architecture
   # table (what each room may use); the self-test shows a forbidden edge is reported.
@@ -114,6 +119,10 @@ if(FRACCOL_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/offline_without_libsumo.sh
             $<TARGET_FILE:fraccol> ${PROJECT_SOURCE_DIR} ${libsumo_name})
   set_tests_properties(offline_without_libsumo PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+  # scripts/report/sensitivity.py on a real `fraccol sensitivity` result.
+  add_test(NAME sensitivity_figures
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_figures_test.sh
+            $<TARGET_FILE:fraccol> ${PROJECT_SOURCE_DIR})
   # A 4-task Slurm job array on a private single-node cluster against a local --jobs 2 sweep;
   # skipped (77) without root, slurm-wlm or munge.
   add_test(NAME slurm_array

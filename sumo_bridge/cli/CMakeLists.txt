@@ -19,6 +19,7 @@ add_library(fraccol_cli
   src/verify.cc
   src/report.cc
   src/calibrate.cc
+  src/sensitivity.cc
   src/benchmark.cc
 )
 add_library(fraccol::cli ALIAS fraccol_cli)
