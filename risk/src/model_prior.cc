@@ -3,17 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
-#include "fraccol/risk/nearest_names.h"
 #include "fraccol/risk/sensitivity.h"
-#include "fraccol/risk/yaml_document.h"
+#include "fraccol/risk/input_file.h"
+#include "fraccol/risk/yaml_reader.h"
 
 namespace fraccol::risk {
 namespace {
@@ -21,68 +19,10 @@ namespace {
 constexpr std::size_t kMaxDraws = 100'000;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One node with its key path and line, for messages (a small reader of this one file: the
-// model's reader is being made shared by issue 13, and this one should move onto it).
-struct Node {
-  YAML::Node node;
-  std::string path;
-  YAML::Mark mark;
-};
-
-class PriorReader {
- public:
-  explicit PriorReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const Node& at, const std::string& message) const {
-    throw InputError(file_, at.mark.is_null() ? 0 : static_cast<std::size_t>(at.mark.line) + 1,
-                     at.path, message);
-  }
-
-  std::vector<std::pair<std::string, Node>> entries(
-      const Node& map, std::span<const std::string_view> allowed) const {
-    if (!map.node.IsMap()) fail(map, "expected a mapping");
-    std::vector<std::pair<std::string, Node>> out;
-    for (auto it = map.node.begin(); it != map.node.end(); ++it) {
-      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
-      Node entry{it->second, map.path.empty() ? key : map.path + "." + key, it->first.Mark()};
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        fail(entry, "unknown key '" + key + "' (allowed: " + join_names(allowed) + ")" +
-                        did_you_mean(key, allowed));
-      }
-      for (const auto& [k, n] : out) {
-        if (k == key) fail(entry, "'" + key + "' is given twice");
-      }
-      out.emplace_back(key, std::move(entry));
-    }
-    return out;
-  }
-
-  double number(const Node& n) const {
-    double value = 0;
-    if (const auto problem = read_yaml_number(n.node, value)) fail(n, *problem);
-    return value;
-  }
-
-  std::pair<double, double> pair(const Node& n) const {
-    if (!n.node.IsSequence() || n.node.size() != 2) fail(n, "expected a list of two numbers");
-    std::array<double, 2> v{};
-    for (std::size_t i = 0; i < 2; ++i) {
-      const YAML::Node e = n.node[i];
-      v[i] = number(
-          {e, n.path + "[" + std::to_string(i) + "]", e.Mark().is_null() ? n.mark : e.Mark()});
-    }
-    return {v[0], v[1]};
-  }
-
- private:
-  std::string file_;
-};
-
-const Node* find(const std::vector<std::pair<std::string, Node>>& entries, std::string_view key) {
-  for (const auto& [k, n] : entries) {
-    if (k == key) return &n;
-  }
-  return nullptr;
+// A list of exactly two numbers, e.g. [mean, sd].
+std::pair<double, double> pair(const Reader& reader, const Field& field) {
+  const std::vector<Field> values = reader.elements(field, 2);
+  return {reader.number(values[0]), reader.number(values[1])};
 }
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
@@ -95,7 +35,7 @@ std::pair<double, double> support(const PriorEntry& e) {
   return {-kInf, kInf};
 }
 
-PriorEntry entry(const PriorReader& reader, const std::string& key, const Node& field,
+PriorEntry entry(const Reader& reader, const std::string& key, const Field& field,
                  const BehaviourModel& model) {
   PriorEntry e;
   e.key = key;
@@ -105,7 +45,7 @@ PriorEntry entry(const PriorReader& reader, const std::string& key, const Node& 
   static constexpr std::array<std::string_view, 4> kKeys = {"uniform", "normal", "lognormal",
                                                             "clip"};
   const auto keys = reader.entries(field, kKeys);
-  std::vector<const Node*> families;
+  std::vector<const Field*> families;
   for (const auto& [k, n] : keys) {
     if (k != "clip") families.push_back(&n);
   }
@@ -114,21 +54,21 @@ PriorEntry entry(const PriorReader& reader, const std::string& key, const Node& 
                 "give exactly one of uniform: [lo, hi], normal: [mean, sd], "
                 "lognormal: [mu, sigma]");
   }
-  const Node& family = *families.front();
+  const Field& family = *families.front();
   const std::string name = family.path.substr(family.path.rfind('.') + 1);
   e.family = name == "uniform"  ? PriorFamily::kUniform
              : name == "normal" ? PriorFamily::kNormal
                                 : PriorFamily::kLognormal;
-  std::tie(e.a, e.b) = reader.pair(family);
+  std::tie(e.a, e.b) = pair(reader, family);
   if (e.family == PriorFamily::kUniform && !(e.a < e.b)) {
     reader.fail(family, "uniform needs lo < hi, got " + number_text(e.a) + ", " + number_text(e.b));
   }
   if (e.family != PriorFamily::kUniform && !(e.b > 0)) {
     reader.fail(family, "sigma must be > 0, got " + number_text(e.b));
   }
-  if (const Node* clip = find(keys, "clip")) {
+  if (const Field* clip = find(keys, "clip")) {
     if (e.family == PriorFamily::kUniform) reader.fail(*clip, "a uniform needs no clip");
-    e.clip = reader.pair(*clip);
+    e.clip = pair(reader, *clip);
     if (!(e.clip->first < e.clip->second)) reader.fail(*clip, "clip needs lo < hi");
     const double mu = e.a, sd = e.b;
     const auto z = [&](double x) {
@@ -186,25 +126,25 @@ bool is_grid(ModelParameter p) {
 ModelPrior parse_model_prior(const std::string& yaml, const std::string& name,
                              const BehaviourModel& model) {
   const YAML::Node root = load_yaml_document(yaml, name, "prior");
-  const PriorReader reader(name);
+  const Reader reader(name);
   static constexpr std::array<std::string_view, 3> kKeys = {"draws", "seed", "parameters"};
-  const auto top = reader.entries({root, "", root.Mark()}, kKeys);
+  const Entries top = reader.entries({root, "", line_of(root)}, kKeys);
   ModelPrior prior;
   prior.file = name;
-  const Node* draws = find(top, "draws");
+  const Field* draws = find(top, "draws");
   if (!draws) throw InputError(name, 0, "draws", "the prior needs 'draws: K' (1 … 100000)");
   const double k = reader.number(*draws);
   if (k < 1 || k > static_cast<double>(kMaxDraws) || k != std::floor(k)) {
     reader.fail(*draws, "draws must be a whole number in 1 … 100000, got " + number_text(k));
   }
   prior.draws = static_cast<std::size_t>(k);
-  if (const Node* seed = find(top, "seed")) {
+  if (const Field* seed = find(top, "seed")) {
     const double s = reader.number(*seed);
     if (s < 0 || s != std::floor(s) || s > 9e15)
       reader.fail(*seed, "seed must be a whole number ≥ 0");
     prior.seed = static_cast<std::uint64_t>(s);
   }
-  const Node* parameters = find(top, "parameters");
+  const Field* parameters = find(top, "parameters");
   if (!parameters) throw InputError(name, 0, "parameters", "the prior names no parameters");
   for (const auto& [key, field] : reader.entries(*parameters, {})) {
     PriorEntry e = entry(reader, key, field, model);
@@ -226,11 +166,7 @@ ModelPrior parse_model_prior(const std::string& yaml, const std::string& name,
 }
 
 ModelPrior load_model_prior(const std::filesystem::path& file, const BehaviourModel& model) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open the prior file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_model_prior(text.str(), file.string(), model);
+  return parse_model_prior(read_text(file, "prior file"), file.string(), model);
 }
 
 std::vector<std::vector<double>> draw_prior(const ModelPrior& prior) {

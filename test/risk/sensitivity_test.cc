@@ -211,7 +211,9 @@ TEST(Sensitivity, TheShareRebuildsTheGridAsTheModelFileDoes) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].timing, b[i].timing);
       EXPECT_EQ(a[i].extra_delay, b[i].extra_delay);
-      if (from == 0.0) EXPECT_EQ(a[i].weight, b[i].weight);
+      if (from == 0.0) {
+        EXPECT_EQ(a[i].weight, b[i].weight);
+      }
       EXPECT_NEAR(a[i].weight, b[i].weight, 1e-15);
     }
   }
