@@ -175,6 +175,7 @@ class Run {
   }
 
   void detect(double t, const std::vector<SumoAgent>& agents) {
+    keep_samples_of_late_cases(t);
     observations_.clear();
     for (const SumoAgent& a : agents) {
       observations_.push_back(risk::AgentObservation{a.id, a.type, a.length, a.width, a.state.x,
@@ -283,6 +284,27 @@ class Run {
       slot.done.store(false, std::memory_order_relaxed);
       post_pass(&slot, false);
     }
+  }
+
+  // A case whose pass is still running when the store is about to drop the samples after
+  // its window (they are kept kRetention) would be extended with fewer of them than a case
+  // analysed in time: what a run records would depend on how fast the workers were. Before
+  // recording the step at `t` (which drops them), such a case's pass is waited for and the
+  // case extended. Rare: the pool must be ~kRetention of simulated time behind.
+  void keep_samples_of_late_cases(double t) {
+    constexpr double kMargin = 1.0;  // [s], more than any step length
+    bool waited = false;
+    for (std::size_t i = next_emit_; i < slots_.size(); ++i) {
+      const Slot& slot = *slots_[i];
+      if (slot.window_end >= t - kRetention + kMargin || finished(slot)) continue;
+      for (long n = passes_done_.load(); !slot.done.load(std::memory_order_acquire);
+           n = passes_done_.load()) {
+        passes_done_.wait(n);
+      }
+      waited = true;
+    }
+    // Their rollouts' horizons end at most recording_bound after the window, long before t.
+    if (waited) extend_ready(t, false);
   }
 
   // Appends the agent's samples after its trajectory's last one, up to `until`.
