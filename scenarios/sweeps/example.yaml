@@ -5,7 +5,7 @@
 # there: its lane 0 is a sidewalk and lane 2 turns left only), 160 runs of 60 s simulated.
 #   fraccol sweep scenarios/sweeps/example.yaml --out out/example --jobs 2
 # Measured on this project's 2-core machine with --jobs 2 (SUMO 1.15): 20 s wall for all 160
-# runs (0.1-0.7 s each), generating 2 networks and 30 demand files; 855 conflicts, fc 62.0.
+# runs (0.1-0.7 s each), generating 2 networks and 30 demand files; 217 conflicts, fc 67.4.
 # Format: scenarios/sweeps/smoke.yaml.
 
 name: example
