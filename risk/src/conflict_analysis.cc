@@ -687,6 +687,14 @@ bool stopped_at(const Scene& s, int who, std::size_t k) {
   return std::abs(s.state(who, k).speed) < kStoppedSpeed;
 }
 
+// `who` stands at every logged instant from t0 to the closest approach (or first overlap).
+bool stands_throughout(const Scene& s, int who) {
+  for (std::size_t k = s.onset; k <= s.close; ++k) {
+    if (s.logged(who, k) && !stopped_at(s, who, k)) return false;
+  }
+  return true;
+}
+
 // When `who`, stopped at t0, came to a stop; nullopt if it is moving at t0.
 std::optional<std::size_t> stop_index(const Scene& s, int who) {
   const auto stopped = [&](std::size_t k) { return stopped_at(s, who, k); };
@@ -1215,7 +1223,10 @@ ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
   ConflictAnalysis out;
   out.onset = s.t(s.onset);
   out.type = overrides.type ? *overrides.type : classify(s, context);
-  const RightOfWay row = right_of_way(out.type, context);
+  RightOfWay row = right_of_way(out.type, context);
+  // A vehicle standing from the onset to the closest approach yields, whatever its signal
+  // says: waiting at its red while a walker crosses in front, it enters no crossing.
+  if (row.type && stands_throughout(s, *row.initiator)) row = {};
   if (!overrides.type && row.type) out.type = *row.type;
   const TypeRules rules = rules_for(out.type);
   const auto given = initiator_override(a, b, overrides);

@@ -670,5 +670,22 @@ TEST(RightOfWay, AVehicleNotYieldingToAPersonOnACrossingInitiatesACrosswalkConfl
   EXPECT_EQ(by_id(away, c.a, c.b).id, "ped");
 }
 
+TEST(RightOfWay, AVehicleStandingAtItsRedYieldsToThePersonCrossingInFront) {
+  // The car waits at its red, its front 0.75 m short of the walk the person crosses on its
+  // green: the car enters no crossing, so it is no crosswalk conflict's initiator.
+  const Case c = case_named("pedestrian_midblock");
+  const Trajectory standing = track("car", kCar, cruise(-3, 0, 0, 0), 8);
+  const ConflictAnalysis waiting =
+      analyse_conflict(standing, c.b, {}, {link("s", "r"), link("", "G", true)});
+  EXPECT_NE(waiting.type, ConflictType::kPedestrianCrosswalkStraight);
+  EXPECT_EQ(by_id(waiting, standing, c.b).id, "ped");
+  // The same car rolling on at 3 m/s does enter it: a crosswalk conflict it initiates.
+  const Trajectory rolling = track("car", kCar, cruise(-8, 0, 0, 3), 8);
+  const ConflictAnalysis entering =
+      analyse_conflict(rolling, c.b, {}, {link("s", "r"), link("", "G", true)});
+  EXPECT_EQ(entering.type, ConflictType::kPedestrianCrosswalkStraight);
+  EXPECT_EQ(by_id(entering, rolling, c.b).id, "car");
+}
+
 }  // namespace
 }  // namespace fraccol::risk
