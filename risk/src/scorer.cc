@@ -287,10 +287,9 @@ SeverityVariantScore under_severity(Windows& windows, const ResponderMotion& log
       const Window& window = windows.window(w);
       shared[w].emplace(window.setup(), window.resolver(), logged, severity);
     }
-    const RolloutOutcome outcome = shared[w]->resolve(motions[i], hits[i].index);
-    v.pmf[outcome.level] += grid[i].weight;
-    if (!outcome.resolved) v.p_unresolved += grid[i].weight;
-    v.expected_injury_risk += grid[i].weight * outcome.injury_risk;
+    const RolloutOutcome outcome =
+        hits[i].resolved ? RolloutOutcome{} : shared[w]->resolve(motions[i], hits[i].index);
+    add_outcome(v, grid[i].weight, outcome);
   }
   return v;
 }
@@ -352,9 +351,7 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
   // Reduce in grid order: the result never depends on how the hits were computed.
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const RolloutOutcome outcome = windows.grid_outcome(motions[i], hits[i]);
-    score.pmf[outcome.level] += grid[i].weight;
-    if (!outcome.resolved) score.p_unresolved += grid[i].weight;
-    score.expected_injury_risk += grid[i].weight * outcome.injury_risk;
+    add_outcome(score, grid[i].weight, outcome);
     if (keep_rollouts) {
       score.rollouts.push_back({grid[i], motions[i].t_react - conflict.por, outcome});
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace fraccol::risk {
 namespace {
@@ -36,17 +37,6 @@ bool has_vru(const ConflictCase& conflict) {
 
 }  // namespace
 
-void SweepTotals::add(const ConflictScore& score) {
-  fc.add(score.pmf);
-  unresolved += score.p_unresolved;
-  injury_risk += score.expected_injury_risk;
-}
-
-void SweepTotals::add(const SeverityVariantScore& score) {
-  fc.add(score.pmf);
-  unresolved += score.p_unresolved;
-  injury_risk += score.expected_injury_risk;
-}
 
 ConflictScore reweighted_score(const ConflictScore& stored, const std::vector<double>* weights,
                                const SeverityThresholds* thresholds, bool vru) {
@@ -57,10 +47,7 @@ ConflictScore reweighted_score(const ConflictScore& stored, const std::vector<do
   for (std::size_t i = 0; i < stored.rollouts.size(); ++i) {
     const ScoredRollout& r = stored.rollouts[i];
     const double weight = weights ? (*weights)[i] : r.reaction.weight;
-    const RolloutOutcome outcome = relevelled(r.outcome, thresholds, vru);
-    score.pmf[outcome.level] += weight;
-    if (!outcome.resolved) score.p_unresolved += weight;
-    score.expected_injury_risk += weight * outcome.injury_risk;
+    add_outcome(score, weight, relevelled(r.outcome, thresholds, vru));
   }
   return score;
 }
@@ -133,13 +120,14 @@ ScoreOptions SensitivitySweep::base_options() const {
 }
 
 void SensitivitySweep::add(const ConflictCase& conflict, const ConflictScore& base) {
+  // Reweighting reads the stored rollouts, the severity variants their sums: a score
+  // without them would add zeros silently.
+  if (base.under_severities.size() != severities_.size() || base.rollouts.empty()) {
+    throw std::invalid_argument("SensitivitySweep::add: conflict '" + conflict.scene_id +
+                                "' not scored with base_options() and its rollouts kept");
+  }
   ++conflicts_;
   base_.add(base);
-  if (base.under_severities.size() != severities_.size()) {
-    ConflictScore with = score_conflict(conflict, model_, base_options(), true);
-    for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, with);
-    return;
-  }
   for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, base);
 }
 

@@ -219,6 +219,22 @@ TEST(Sensitivity, TheShareRebuildsTheGridAsTheModelFileDoes) {
   }
 }
 
+// A score without its rollouts, or without the severity variants the sweep asked for, has
+// nothing to reweight: refused, not summed as zeros.
+TEST(Sensitivity, AScoreWithoutWhatTheSweepReadsIsRefused) {
+  const std::vector<ConflictCase> conflicts = mixed_conflicts();
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  SensitivitySweep thresholds(model, {vary("l0_threshold=15:25:3")}, {});
+  EXPECT_THROW(thresholds.add(conflicts[0], score_conflict(conflicts[0], model, {}, false)),
+               std::invalid_argument);
+  SensitivitySweep severity(model, {vary("restitution=0:0.3:3")}, {});
+  EXPECT_THROW(severity.add(conflicts[0], score_conflict(conflicts[0], model, {}, true)),
+               std::invalid_argument);
+  EXPECT_NO_THROW(
+      severity.add(conflicts[0], score_conflict(conflicts[0], model, severity.base_options(), true)));
+  EXPECT_EQ(severity.conflicts(), 1u);
+}
+
 TEST(Sensitivity, EverySweepHoldsThePlainScoreAtTheModelsValues) {
   const std::vector<ConflictCase> conflicts = mixed_conflicts();
   const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");

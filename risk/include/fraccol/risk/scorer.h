@@ -53,6 +53,15 @@ struct SeverityVariantScore {
   double expected_injury_risk = 0;
 };
 
+/// Adds one grid point's outcome, of probability `weight`, to a grid's sums (a ConflictScore
+/// or a SeverityVariantScore): the one reduction every score is summed by, in grid order.
+template <typename Sums>
+void add_outcome(Sums& sums, double weight, const RolloutOutcome& outcome) {
+  sums.pmf[outcome.level] += weight;
+  if (!outcome.resolved) sums.p_unresolved += weight;
+  sums.expected_injury_risk += weight * outcome.injury_risk;
+}
+
 /// One grid point's rollout, for plots and inspection.
 struct ScoredRollout {
   Reaction reaction;

@@ -25,8 +25,13 @@ struct SweepTotals {
   LevelSums fc;            ///< Σ P(Lx)
   double unresolved = 0;   ///< Σ p_unresolved
   double injury_risk = 0;  ///< Σ expected injury risk
-  void add(const ConflictScore& score);
-  void add(const SeverityVariantScore& score);
+  /// A ConflictScore or a SeverityVariantScore.
+  template <typename Score>
+  void add(const Score& score) {
+    fc.add(score.pmf);
+    unresolved += score.p_unresolved;
+    injury_risk += score.expected_injury_risk;
+  }
 };
 
 /// One evaluation point of a variation.
@@ -71,9 +76,8 @@ class SensitivitySweep {
   /// settings of the severity-only variations (valid while the sweep lives).
   ScoreOptions base_options() const;
 
-  /// Adds one conflict and its score under the model, with its rollouts kept
-  /// (score_conflict(conflict, model, base_options(), true); a score without the severity
-  /// variants is scored once more for them).
+  /// Adds one conflict and its score under the model, with its rollouts kept:
+  /// score_conflict(conflict, model, base_options(), true); std::invalid_argument otherwise.
   void add(const ConflictCase& conflict, const ConflictScore& base);
 
   const SweepTotals& base() const { return base_; }
