@@ -17,9 +17,6 @@
 namespace fraccol::risk {
 namespace {
 
-constexpr std::array<ConflictGroup, 5> kAllGroups = {
-    ConflictGroup::kRearEnd, ConflictGroup::kCutIn, ConflictGroup::kCrossing,
-    ConflictGroup::kOppositeDirection, ConflictGroup::kVru};
 constexpr std::string_view kDefaultGroup = "default";
 constexpr std::size_t kDefaultBins = 10;
 /// Bounds that keep any model file within memory and a scoring time a user can wait for:
@@ -275,7 +272,7 @@ void add_responders(const Reader& reader, const Field& type_field, AgentType typ
                     BehaviourModel& model) {
   static const std::vector<std::string_view> kGroupKeys = [] {
     std::vector<std::string_view> keys{kDefaultGroup};
-    for (ConflictGroup g : kAllGroups) keys.push_back(to_string(g));
+    for (ConflictGroup g : kAllConflictGroups) keys.push_back(to_string(g));
     return keys;
   }();
   std::optional<GroupSpec> fallback;
@@ -288,7 +285,7 @@ void add_responders(const Reader& reader, const Field& type_field, AgentType typ
       given.emplace(*parse_conflict_group(key), std::move(spec));
     }
   }
-  for (ConflictGroup group : kAllGroups) {
+  for (ConflictGroup group : kAllConflictGroups) {
     auto it = given.find(group);
     if (it == given.end() && !fallback) continue;
     const GroupSpec spec =

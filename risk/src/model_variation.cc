@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "csv.h"
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"
@@ -42,10 +43,6 @@ constexpr std::array<ParameterInfo, 12> kParameters = {{
      Rescoring::kReweight},
 }};
 
-constexpr std::array<ConflictGroup, 5> kGroups = {
-    ConflictGroup::kRearEnd, ConflictGroup::kCutIn, ConflictGroup::kCrossing,
-    ConflictGroup::kOppositeDirection, ConflictGroup::kVru};
-
 [[noreturn]] void fail(const std::string& field, std::string_view text, const std::string& why) {
   throw InputError("", 0, field, "'" + std::string(text) + "': " + why);
 }
@@ -55,13 +52,11 @@ bool is_scale(ModelParameter p) {
          p == ModelParameter::kJerkScale || p == ModelParameter::kMarkkulaAlpha;
 }
 
-std::optional<double> parse_number(std::string_view text) {
-  double value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
+// A whole text that is one finite number, as a CSV cell is read (csv::parse_number).
+std::optional<double> number_in(std::string_view text) {
+  const csv::ParsedNumber parsed = csv::parse_number(text);
+  if (!parsed.problem.empty()) return std::nullopt;
+  return parsed.value;
 }
 
 std::vector<std::string_view> parameter_names() {
@@ -87,7 +82,7 @@ std::string parse_scope(std::string_view text, ParameterScope& scope) {
   if (slash == std::string_view::npos) return "";
   const std::string_view group = text.substr(slash + 1);
   std::vector<std::string_view> groups;
-  for (ConflictGroup g : kGroups) groups.push_back(to_string(g));
+  for (ConflictGroup g : kAllConflictGroups) groups.push_back(to_string(g));
   if (group != "*") {
     scope.group = parse_conflict_group(group);
     if (!scope.group) {
@@ -162,9 +157,7 @@ std::vector<Reaction> attentive_part(const BehaviourModel& model,
 double smallest_hrt(const BehaviourModel& model, const ParameterScope& scope) {
   double least = std::numeric_limits<double>::infinity();
   for (const auto& [key, response] : model.responders) {
-    const bool in_scope = (!scope.responder || *scope.responder == key.first) &&
-                          (!scope.group || *scope.group == key.second);
-    if (!in_scope) continue;
+    if (!scope.covers(key.first, key.second)) continue;
     for (const Reaction& r : response.grid) least = std::min(least, r.timing);
   }
   return least;
@@ -245,7 +238,7 @@ Variation parse_variation(std::string_view text, const std::string& field) {
     parts[i] = range.substr(0, colon);
     range = i < 2 ? range.substr(colon + 1) : std::string_view();
   }
-  const std::optional<double> lo = parse_number(parts[0]), hi = parse_number(parts[1]);
+  const std::optional<double> lo = number_in(parts[0]), hi = number_in(parts[1]);
   if (!lo) fail(field, text, "LO '" + std::string(parts[0]) + "' is not a number");
   if (!hi) fail(field, text, "HI '" + std::string(parts[1]) + "' is not a number");
   int count = 0;

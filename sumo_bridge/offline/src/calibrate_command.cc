@@ -16,6 +16,7 @@
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/calibration.h"
 #include "fraccol/risk/error.h"
+#include "fraccol/risk/message_text.h"
 #include "fraccol/risk/reaction_measurement.h"
 #include "fraccol/risk/rollout.h"
 #include "fraccol/risk/scorer.h"
@@ -204,12 +205,13 @@ void check_args(const CalibrateArgs& args) {
   for (const auto& [p, f] : args.families) {
     if (std::find(kParameters.begin(), kParameters.end(), p) == kParameters.end()) {
       throw InputError("", 0, "--family",
-                       "unknown parameter '" + p + "' (allowed: hrt, jerk, decel, alpha)");
+                       "unknown parameter '" + p + "' (allowed: " + risk::join_names(kParameters) +
+                           ")");
     }
     if (std::find(kFamilies.begin(), kFamilies.end(), f) == kFamilies.end()) {
       throw InputError("", 0, "--family",
                        "unknown family '" + f + "' for " + p +
-                           " (allowed: auto, normal, lognormal, pmf)");
+                           " (allowed: " + risk::join_names(kFamilies) + ")");
     }
     if (p == "alpha" && f == "lognormal") {
       throw InputError("", 0, "--family", "alpha can be negative: normal, pmf or auto");
@@ -287,9 +289,7 @@ std::string run_calibrate(const CalibrateArgs& args) {
   for (risk::AgentType type : risk::kAllAgentTypes) {
     TypeFits t{type, {}};
     std::vector<std::string> keys{"default"};
-    for (int g = 0; g <= static_cast<int>(risk::ConflictGroup::kVru); ++g) {
-      keys.emplace_back(risk::to_string(static_cast<risk::ConflictGroup>(g)));
-    }
+    for (risk::ConflictGroup g : risk::kAllConflictGroups) keys.emplace_back(risk::to_string(g));
     bool any = false;
     for (const std::string& key : keys) {
       GroupFits g{key, false, {}};

@@ -2,6 +2,7 @@
 // A two-agent conflict ready for scoring: the two logged trajectories, who initiated, the
 // point of reaction, and the conflict type. Types follow the 32-type proposal in
 // shared/reference/taxonomy.md; groups select the responder behaviour model.
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,9 @@ namespace fraccol::risk {
 /// Behaviour-model groups; model YAML keys `rear_end`, `cut_in`, `crossing`,
 /// `opposite_direction`, `vru`.
 enum class ConflictGroup { kRearEnd, kCutIn, kCrossing, kOppositeDirection, kVru };
+inline constexpr std::array<ConflictGroup, 5> kAllConflictGroups = {
+    ConflictGroup::kRearEnd, ConflictGroup::kCutIn, ConflictGroup::kCrossing,
+    ConflictGroup::kOppositeDirection, ConflictGroup::kVru};
 std::optional<ConflictGroup> parse_conflict_group(std::string_view name);
 std::string_view to_string(ConflictGroup group);
 
