@@ -17,22 +17,15 @@
 
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol_process.h"
+#include "risk/scene_builders.h"
 #include "test_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using fraccol::test::profile_speed;
 using fraccol::test::run_fraccol;
 using fraccol::test::slurp;
-
-// The closed-form profile, written from its formula: v0 to t_r, jerk j to D, held to 0.
-double profile_speed(double t, double v0, double t_r, double j, double d) {
-  const double tau = t - t_r;
-  if (tau <= 0) return v0;
-  const double ramp = d / j;
-  const double v = tau <= ramp ? v0 - 0.5 * j * tau * tau : v0 - 0.5 * d * ramp - d * (tau - ramp);
-  return std::max(v, 0.0);
-}
 
 // Scenes of two cars: an initiator 30 m to the side (never in contact) and a responder at
 // 20 m/s along +x whose speed is `v(t)`; logged every 0.1 s over 0 … 10 s, PoR 2 s.

@@ -8,17 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include "scene_builders.h"
+
 namespace fraccol::risk {
 namespace {
 
-// v0 held to t_r, then jerk j up to the steady deceleration D, held until the stop.
-double profile_speed(double t, double v0, double t_r, double j, double d) {
-  const double tau = t - t_r;
-  if (tau <= 0) return v0;
-  const double ramp = d / j;
-  const double v = tau <= ramp ? v0 - 0.5 * j * tau * tau : v0 - 0.5 * d * ramp - d * (tau - ramp);
-  return std::max(v, 0.0);
-}
+using test::profile_speed;
 
 // A responder logged every 0.1 s from 0 to `end` along +x with the speed `v(t)`.
 Trajectory logged(const std::function<double(double)>& v, double end = 10.0) {

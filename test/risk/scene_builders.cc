@@ -123,4 +123,12 @@ risk::ConflictCase transformed(const risk::ConflictCase& c, double rotation,
   return out;
 }
 
+double profile_speed(double t, double v0, double t_r, double j, double d) {
+  const double tau = t - t_r;
+  if (tau <= 0) return v0;
+  const double ramp = d / j;
+  const double v = tau <= ramp ? v0 - 0.5 * j * tau * tau : v0 - 0.5 * d * ramp - d * (tau - ramp);
+  return std::max(v, 0.0);
+}
+
 }  // namespace fraccol::test

@@ -9,6 +9,11 @@
 
 namespace fraccol::test {
 
+/// The responder's speed under the scorer's closed-form brake profile, written here from its
+/// formula (not from risk/responder_motion): v0 held to t_r, then jerk j up to the steady
+/// deceleration d, held until the stop.
+double profile_speed(double t, double v0, double t_r, double j, double d);
+
 /// Follower (responder, id "F") at `speed` behind a lead (initiator, id "L") whose rear
 /// bumper is `gap` metres ahead of the follower's front bumper. The lead drives at
 /// `lead_speed` and from `t_brake` brakes at `lead_decel` to a stop. Both 4.5 × 1.8 m cars
