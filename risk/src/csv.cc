@@ -1,4 +1,4 @@
-#include "csv.h"
+#include "fraccol/risk/csv.h"
 
 #include <algorithm>
 #include <array>

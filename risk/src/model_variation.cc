@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "csv.h"
+#include "fraccol/risk/csv.h"
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"

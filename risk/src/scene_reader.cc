@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "csv.h"
+#include "fraccol/risk/csv.h"
 #include "fraccol/risk/error.h"
 #include "fraccol/risk/nearest_names.h"
 #include "fraccol/risk/plausible.h"

@@ -148,6 +148,29 @@ TEST_F(MergeTest, RunDirectoriesMergeLikeTheirSweep) {
   EXPECT_NE(csv.find(",,,,ok,"), std::string::npos) << csv;
 }
 
+TEST(MergeRunsCsv, ALabelWithACommaOrAQuoteKeepsItsRowAndReadsBack) {
+  // A run's release is any text `--release` is given; runs.csv quotes it (RFC 4180), so the
+  // row keeps its 13 cells, and a merge of that merge reads the labels back as they were.
+  const fs::path dir = test::fresh_test_dir("fraccol_merge_quoted");
+  const std::string release = "rc,\"2\"";
+  const test::Fraccol run =
+      fraccol({"run", (fs::path(FRACCOL_SOURCE_DIR) / "scenarios/cut_in.yaml").string(),
+               "--release", release, "--out", (dir / "run").string()},
+              (dir / "run.log").string());
+  ASSERT_EQ(run.code, 0) << run.output;
+  const auto merge = [&](const fs::path& in, const fs::path& out) {
+    return fraccol({"merge", in.string(), "--out", out.string()}, out.string() + ".log");
+  };
+  ASSERT_EQ(merge(dir / "run", dir / "once").code, 0);
+  const std::string csv = read_text(dir / "once" / "runs.csv");
+  EXPECT_NE(csv.find("\"cut_in-rc,\"\"2\"\"-s7\",cut_in,\"rc,\"\"2\"\"\",7,,,,ok,"),
+            std::string::npos)
+      << csv;
+  const test::Fraccol again = merge(dir / "once", dir / "twice");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(read_text(dir / "twice" / "runs.csv"), csv);
+}
+
 TEST_F(MergeTest, ARunWithDifferentRowsInTwoInputsIsAnError) {
   const fs::path dir = test::fresh_test_dir("fraccol_merge");
   const fs::path copy = dir / "altered";

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <fstream>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fraccol/risk/csv.h"
 #include "fraccol/risk/error.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/results_csv.h"
@@ -22,14 +24,15 @@ namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 using risk::InputError;
 using risk::Level;
-
-constexpr std::size_t kRunsCsvFields = 13;
+namespace csv = risk::csv;
 
 std::string runs_csv_row(const std::string& run_id, const RunLabels& labels,
                          const RunSummary* summary) {
-  std::string row = fmt::format("{},{},{},{},{},{},{},", run_id, labels.scenario, labels.release,
+  std::string row = fmt::format("{},{},{},{},{},{},{},", csv_cell(run_id), csv_cell(labels.scenario),
+                                csv_cell(labels.release),
                                 labels.seed ? std::to_string(*labels.seed) : std::string(),
-                                labels.network, labels.demand, labels.mix);
+                                csv_cell(labels.network), csv_cell(labels.demand),
+                                csv_cell(labels.mix));
   if (!summary) return row + "failed,,,,,";
   const risk::LevelSums& fc = summary->fc();
   return row + fmt::format("ok,{},{},{},{},{}", summary->conflicts(), format_number(fc[Level::kL0]),
@@ -37,50 +40,32 @@ std::string runs_csv_row(const std::string& run_id, const RunLabels& labels,
                            format_number(fc.total()));
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string_view rest = line;
-  for (;;) {
-    const std::size_t comma = rest.find(',');
-    fields.emplace_back(rest.substr(0, comma));
-    if (comma == std::string_view::npos) return fields;
-    rest.remove_prefix(comma + 1);
-  }
-}
-
-// The labels of a runs.csv, added to `labels` where a run has none yet.
+// The labels of a runs.csv (RFC 4180, as every CSV of the project is read), added to
+// `labels` where a run has none yet.
 void read_runs_csv(const fs::path& file, std::map<std::string, RunLabels>& labels) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, "", "cannot open file");
-  std::string line;
-  std::size_t number = 0;
-  auto next = [&] {
-    if (!std::getline(in, line)) return false;
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
-  };
-  if (!next() || line != runs_csv_header()) {
-    throw InputError(file.string(), 1, "", "not a runs.csv: the header must be '" +
-                                               runs_csv_header() + "'");
-  }
-  while (next()) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = split(line);
-    if (f.size() != kRunsCsvFields) {
-      throw InputError(file.string(), number, "",
-                       fmt::format("expected {} fields, found {}", kRunsCsvFields, f.size()));
-    }
-    RunLabels l{f[1], f[2], std::nullopt, f[4], f[5], f[6]};
-    if (!f[3].empty()) {
-      std::uint64_t seed = 0;
-      const auto [end, ec] = std::from_chars(f[3].data(), f[3].data() + f[3].size(), seed);
-      if (ec != std::errc() || end != f[3].data() + f[3].size()) {
-        throw InputError(file.string(), number, "seed", "'" + f[3] + "' is not a seed");
+  enum : std::size_t { kRunId, kScenario, kRelease, kSeed, kNetwork, kDemand, kMix };
+  static constexpr std::array<csv::Column, 13> kColumns = {{
+      {"run_id"}, {"scenario"}, {"release"}, {"seed"}, {"network"}, {"demand"}, {"mix"},
+      {"status"}, {"conflicts"}, {"fc_L0"}, {"fc_L1"}, {"fc_L2"}, {"fc_total"}}};
+  std::ifstream in = csv::open_input(file, file.string());
+  csv::Reader reader(in, file.string());
+  const csv::Header header = csv::read_header(
+      reader, kColumns, "not a runs.csv: the header must be '" + runs_csv_header() + "'");
+  csv::Record record;
+  while (reader.next(record)) {
+    const csv::Row row(header, record);
+    auto text = [&](std::size_t column) { return std::string(row.text(column)); };
+    RunLabels l{text(kScenario), text(kRelease), std::nullopt, text(kNetwork), text(kDemand),
+                text(kMix)};
+    if (const std::optional<std::string_view> seed = row.optional_text(kSeed)) {
+      std::uint64_t value = 0;
+      const auto [end, ec] = std::from_chars(seed->data(), seed->data() + seed->size(), value);
+      if (ec != std::errc() || end != seed->data() + seed->size()) {
+        row.fail(kSeed, fmt::format("'{}' is not a seed", *seed));
       }
-      l.seed = seed;
+      l.seed = value;
     }
-    labels.emplace(f[0], std::move(l));
+    labels.emplace(text(kRunId), std::move(l));
   }
 }
 

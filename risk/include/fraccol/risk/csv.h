@@ -1,5 +1,6 @@
 #pragma once
-// Line-oriented CSV reading shared by the offline input readers (private to fraccol_risk).
+// Line-oriented CSV reading shared by every CSV reader of the project (scenes and meta in
+// scene_reader, a merge's runs.csv; parse_number also reads --vary ranges).
 // Fields follow RFC 4180: a quoted field may hold commas, newlines and "" for a quote; lines
 // end in LF or CRLF; a UTF-8 byte-order mark at the start of the file is dropped; empty lines
 // are skipped. Cells are never trimmed, so " 1.5" is not a number: silent trimming would hide
