@@ -245,7 +245,9 @@ TEST_P(FamilyScenario, ProducesItsConflictWithTheExpectedRolesAndPointOfReaction
   // may come up to 1 s before the scripted moment, e.g. the corridor-entry warning) and
   // before the conflict is over.
   const double por = std::stod(t.cell(r, "por"));
-  if (trigger) EXPECT_GE(por, *trigger - 1.0);
+  if (trigger) {
+    EXPECT_GE(por, *trigger - 1.0);
+  }
   EXPECT_LT(por, std::stod(t.cell(r, "t_end")));
   // The ADS's own outcome is its logged level.
   EXPECT_EQ(t.cell(r, "ads_severity"), t.cell(r, "logged_severity"));
@@ -436,9 +438,14 @@ TEST(ScenarioRun, RunsAUsersSumocfgUnchangedWithTheAdsOnTop) {
   };
   const std::vector<std::string> before = listing();
   const fs::path dir = root_dir() / "sumocfg";
-  const Result r = fraccol("run " + (kScenarios / "sumocfg_a10kw.yaml").string() + " --end 60 --out " +
-                               (dir / "run").string(),
-                           dir);
+  // `--out` relative to the working directory, as a user types it: the rewritten additional
+  // file's outputs must not resolve against the copy's own folder (DIR/sumo/additional/).
+  fs::create_directories(dir);
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  const Result r = fraccol("run " + (kScenarios / "sumocfg_a10kw.yaml").string() +
+                               " --end 60 --out run", dir);
+  fs::current_path(cwd);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto summary = nlohmann::json::parse(slurp(dir / "run" / "summary.json"));
   EXPECT_TRUE(summary["complete"].get<bool>());

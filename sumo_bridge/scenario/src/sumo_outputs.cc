@@ -146,7 +146,9 @@ fs::path redirect_additional(const fs::path& file, std::size_t index, const fs::
 RedirectedInputs redirect_outputs(const std::optional<fs::path>& sumocfg,
                                   const std::vector<fs::path>& additional,
                                   const fs::path& out_dir) {
-  const fs::path sumo_dir = out_dir / "sumo";
+  // Absolute: SUMO reads a path in an additional file relative to that file, and the
+  // rewritten copies live in sumo_dir/additional/ — a relative `--out` would be doubled.
+  const fs::path sumo_dir = fs::absolute(out_dir) / "sumo";
   RedirectedInputs inputs;
   for (std::size_t i = 0; i < additional.size(); ++i) {
     inputs.additional.push_back(redirect_additional(additional[i], i, sumo_dir));
