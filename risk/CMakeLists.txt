@@ -25,6 +25,7 @@ add_library(fraccol_risk
   src/scene_reader.cc
   src/right_of_way.cc
   src/conflict_analysis.cc
+  src/measurement_noise.cc
   src/responder_motion.cc
   src/rollout.cc
   src/resolution.cc

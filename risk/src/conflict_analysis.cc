@@ -7,10 +7,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "fraccol/risk/agent.h"
 #include "fraccol/risk/geometry.h"
+#include "fraccol/risk/measurement_noise.h"
 
 namespace fraccol::risk {
 namespace {
@@ -1216,6 +1218,12 @@ std::optional<int> initiator_override(const Trajectory& a, const Trajectory& b,
 }
 
 }  // namespace
+
+std::optional<Trajectory> denoised_for_analysis(const Trajectory& x) {
+  // The cues are rates over one sample interval; what noise they may keep: a sixth of each.
+  constexpr RateNoise kRateNoise{kLateralSpeedCue / 6, kTurnYawRateCue / 6, -kBrakeOnset / 6};
+  return denoised(x, kRateNoise);
+}
 
 ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
                                   const AnalysisOverrides& overrides, const SceneContext& context) {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,8 +45,13 @@ std::string g9(double v) {
 }
 
 // The example scenes rotated by `angle` about the origin, shifted by (dx, dy), every number
-// written with 9 significant digits.
-std::string transformed_scenes(double angle, double dx, double dy) {
+// written with 9 significant digits; each position moved by Gaussian noise of `noise` metres
+// per axis (seeded) when `noise` > 0.
+std::string transformed_scenes(double angle, double dx, double dy, double noise = 0,
+                               unsigned seed = 0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0, noise > 0 ? noise : 1);
+  const auto jitter = [&] { return noise > 0 ? gauss(rng) : 0.0; };
   std::istringstream in(slurp(kExamples + "scenes.csv"));
   std::string header, line;
   std::getline(in, header);
@@ -58,8 +64,8 @@ std::string transformed_scenes(double angle, double dx, double dy) {
   while (std::getline(in, line)) {
     std::vector<std::string> cells = split(line);
     const double x = std::stod(cells[col.at("x")]), y = std::stod(cells[col.at("y")]);
-    cells[col.at("x")] = g9(c * x - s * y + dx);
-    cells[col.at("y")] = g9(s * x + c * y + dy);
+    cells[col.at("x")] = g9(c * x - s * y + dx + jitter());
+    cells[col.at("y")] = g9(s * x + c * y + dy + jitter());
     cells[col.at("heading")] = g9(std::stod(cells[col.at("heading")]) + angle);
     for (const char* name : {"t", "speed", "length", "width"}) {
       cells[col.at(name)] = g9(std::stod(cells[col.at(name)]));
@@ -73,6 +79,7 @@ std::string transformed_scenes(double angle, double dx, double dy) {
 struct Row {
   std::vector<double> p;  // p_L0, p_L1, p_L2, p_none
   std::string nrm, logged, type, initiator;
+  double por = 0;
 };
 
 std::map<std::string, Row> read_results(const fs::path& file) {
@@ -93,6 +100,7 @@ std::map<std::string, Row> read_results(const fs::path& file) {
     r.logged = cells[col.at("logged_severity")];
     r.type = cells[col.at("conflict_type")];
     r.initiator = cells[col.at("initiator")];
+    r.por = std::stod(cells[col.at("por")]);
     rows[cells[col.at("scene_id")]] = r;
   }
   return rows;
@@ -107,11 +115,12 @@ class RigidMotion : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  std::map<std::string, Row> score(const std::string& scenes_text, const std::string& name) {
+  std::map<std::string, Row> score(const std::string& scenes_text, const std::string& name,
+                                   const std::string& meta = kExamples + "meta.csv") {
     const fs::path scenes = dir_ / (name + "_scenes.csv"), out = dir_ / (name + "_results.csv");
     std::ofstream(scenes, std::ios::binary) << scenes_text;
     const std::string cmd = std::string(FRACCOL_BINARY) + " score --scenes " + scenes.string() +
-                            " --meta " + kExamples + "meta.csv --out " + out.string() +
+                            " --meta " + meta + " --out " + out.string() +
                             " >/dev/null 2>" + (dir_ / "stderr.txt").string();
     const int status = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir_ / "stderr.txt");
@@ -145,6 +154,39 @@ TEST_F(RigidMotion, ExampleScenesScoreTheSameMovedRotatedAndRounded) {
       EXPECT_EQ(other.logged, row.logged) << id;
       EXPECT_EQ(other.type, row.type) << id;
       EXPECT_EQ(other.initiator, row.initiator) << id;
+    }
+  }
+}
+
+TEST_F(RigidMotion, ExampleScenesWithFiveCentimetresOfNoiseKeepTypeRolesPorAndScore) {
+  // Measurement noise of 5 cm per axis on every position (README "Noisy logs"): every log is
+  // smoothed (the warning says so); each scene keeps its type and initiator and its PoR
+  // within two samples (0.2 s). With the clean scene's PoR given, its fractional collision
+  // moves by at most 0.05 (read raw, over 8 seeds, the pedestrian's moved by 0.21). The
+  // PoR itself is a cue crossing on the 0.1 s samples: where the clean one lies at a sample
+  // boundary (the pedestrian's, 2.5 s) noise moves it by one sample, and this scene's
+  // fractional collision by up to 0.17 with it.
+  const std::map<std::string, Row> base = score(slurp(kExamples + "scenes.csv"), "base");
+  const fs::path fixed_por = dir_ / "fixed_por_meta.csv";
+  {
+    std::ofstream meta(fixed_por);
+    meta << "scene_id,initiator,responder,por,conflict_type,gt_severity\n";
+    for (const auto& [id, row] : base) meta << id << ",,," << row.por << ",,\n";
+  }
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const std::string scenes = transformed_scenes(0, 0, 0, 0.05, seed);
+    const std::map<std::string, Row> noisy = score(scenes, "noisy");
+    EXPECT_NE(slurp(dir_ / "stderr.txt").find("12 of 12 agents' logs have measurement noise"),
+              std::string::npos)
+        << slurp(dir_ / "stderr.txt");
+    const std::map<std::string, Row> at_por = score(scenes, "noisy_at_por", fixed_por.string());
+    for (const auto& [id, row] : base) {
+      EXPECT_EQ(noisy.at(id).type, row.type) << id;
+      EXPECT_EQ(noisy.at(id).initiator, row.initiator) << id;
+      EXPECT_LE(std::abs(noisy.at(id).por - row.por), 0.2 + 1e-9) << id;
+      const Row& other = at_por.at(id);
+      EXPECT_NEAR(other.p[0] + other.p[1] + other.p[2], row.p[0] + row.p[1] + row.p[2], 0.05) << id;
     }
   }
 }

@@ -10,6 +10,7 @@
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/conflict_analysis.h"
 #include "fraccol/risk/error.h"
+#include "fraccol/risk/measurement_noise.h"
 #include "fraccol/risk/scene_reader.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/results_csv.h"
@@ -98,7 +99,7 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
   const std::string meta_file = inputs.meta ? inputs.meta->string() : std::string();
   const std::map<std::string, risk::SceneMeta> meta =
       inputs.meta ? risk::read_meta(*inputs.meta) : std::map<std::string, risk::SceneMeta>{};
-  std::size_t meta_used = 0;
+  std::size_t meta_used = 0, agents = 0, smoothed = 0;
   risk::SceneReader reader(inputs.scenes);
   while (std::optional<risk::Scene> scene = reader.next()) {
     const auto it = meta.find(scene->id);
@@ -106,6 +107,18 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     meta_used += m != nullptr;
     if (inputs.require_gt) require_gt(*scene, m, meta_file);
     const std::size_t first_line = scene->first_line;
+    // A log with measurement noise is analysed and scored smoothed (README "Noisy logs").
+    for (risk::Trajectory& agent : scene->agents) {
+      ++agents;
+      if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
+        const risk::NoiseEstimate noise = risk::estimate_noise(agent);
+        spdlog::debug("scene {}: agent {} smoothed (noise: position {:.3g} m, heading {:.3g} rad, "
+                      "speed {:.3g} m/s)", scene->id, agent.id, noise.position, noise.heading,
+                      noise.speed);
+        agent = std::move(*smooth);
+        ++smoothed;
+      }
+    }
     const risk::ConflictAnalysis analysis =
         risk::analyse_conflict(scene->agents[0], scene->agents[1], overrides_of(*scene, m, meta_file),
                                m ? m->context : risk::SceneContext{});
@@ -130,6 +143,12 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
                          "meta row for scene '" + id + "', which is not in " + reader.file_name());
       }
     }
+  }
+  if (smoothed > 0) {
+    spdlog::warn("{} of {} agents' logs have measurement noise (above {} m, {} rad or {} m/s); "
+                 "they were analysed and scored smoothed (README \"Noisy logs\"; --verbose "
+                 "lists them)", smoothed, agents, risk::kNoisyPosition, risk::kNoisyHeading,
+                 risk::kNoisySpeed);
   }
 }
 

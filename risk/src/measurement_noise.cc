@@ -1,0 +1,184 @@
+#include "fraccol/risk/measurement_noise.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "fraccol/risk/geometry.h"
+
+namespace fraccol::risk {
+namespace {
+
+constexpr double kEqualSteps = 1e-6;  // relative: steps this close count as equal
+constexpr double kKernelReach = 3.0;  // the Gaussian kernel is cut at ±3h
+constexpr double kStraightStep = 0.005;  // [rad] a step turning by less is straight
+constexpr std::size_t kMinSteps = 10;     // straight steps needed to judge a log
+
+double median(std::vector<double> values);
+
+// σ̂ of one column from the third differences of runs of equally spaced samples.
+double column_noise(const std::vector<AgentState>& s, const std::function<double(std::size_t)>& v) {
+  std::vector<double> d3;
+  for (std::size_t i = 0; i + 3 < s.size(); ++i) {
+    const double step = s[i + 1].t - s[i].t;
+    bool equal = true;
+    for (std::size_t j = i + 1; j < i + 3; ++j) {
+      equal &= std::abs((s[j + 1].t - s[j].t) - step) <= kEqualSteps * step;
+    }
+    if (equal) d3.push_back(std::abs(v(i + 3) - 3 * v(i + 2) + 3 * v(i + 1) - v(i)));
+  }
+  return 1.4826 * median(std::move(d3)) / std::sqrt(20.0);
+}
+
+std::vector<double> unwrapped_headings(const std::vector<AgentState>& s) {
+  std::vector<double> h{s.front().heading};
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    h.push_back(h.back() + wrap_angle(s[i].heading - s[i - 1].heading));
+  }
+  return h;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// σ̂ of the positions across the log's own heading: each step's displacement perpendicular
+// to its mean heading, over the steps that turn by at most kStraightStep. A simulator moves
+// a vehicle along its heading — on a straight step by exactly nothing sideways, whatever its
+// speed or its lane's length scaling — but for the jump of a lane change, rare enough for
+// the median; a bend is left out, where the box's reference point moves across the chord.
+// Noise in the positions leaves √2·σ sideways. nullopt with fewer than kMinSteps steps.
+std::optional<double> kinematic_noise(const std::vector<AgentState>& s,
+                                      const std::vector<double>& heading) {
+  std::vector<double> sideways;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (std::abs(heading[i + 1] - heading[i]) > kStraightStep) continue;
+    const double h = (heading[i] + heading[i + 1]) / 2;
+    sideways.push_back(
+        std::abs(-(s[i + 1].x - s[i].x) * std::sin(h) + (s[i + 1].y - s[i].y) * std::cos(h)));
+  }
+  if (sideways.size() < kMinSteps) return std::nullopt;
+  return 1.4826 * median(std::move(sideways)) / std::sqrt(2.0);
+}
+
+double median_step(const std::vector<AgentState>& s) {
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < s.size(); ++i) steps.push_back(s[i].t - s[i - 1].t);
+  auto middle = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
+  std::nth_element(steps.begin(), middle, steps.end());
+  return *middle;
+}
+
+// Local quadratic regression of `values` at every sample time, Gaussian weights of width h.
+std::vector<double> smoothed(const std::vector<AgentState>& s, const std::vector<double>& values,
+                             double h) {
+  std::vector<double> out(values.size());
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double t0 = s[k].t;
+    while (s[lo].t < t0 - kKernelReach * h) ++lo;
+    while (hi + 1 < s.size() && s[hi + 1].t <= t0 + kKernelReach * h) ++hi;
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (std::size_t i = lo; i <= hi; ++i) {
+      const double dt = s[i].t - t0;
+      const double w = std::exp(-0.5 * dt * dt / (h * h));
+      const Eigen::Vector3d basis(1, dt, dt * dt);
+      normal += w * basis * basis.transpose();
+      rhs += w * values[i] * basis;
+    }
+    // Fewer than three samples in reach (or all at one time) cannot fit a quadratic.
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+    out[k] = lu.rank() == 3 ? lu.solve(rhs)(0) : values[k];
+  }
+  return out;
+}
+
+}  // namespace
+
+NoiseEstimate estimate_noise(const Trajectory& x) {
+  const std::vector<AgentState>& s = x.samples;
+  if (s.size() < 4) return {};
+  const std::vector<double> heading = unwrapped_headings(s);
+  return NoiseEstimate{
+      std::max(column_noise(s, [&](std::size_t i) { return s[i].x; }),
+               column_noise(s, [&](std::size_t i) { return s[i].y; })),
+      column_noise(s, [&](std::size_t i) { return heading[i]; }),
+      column_noise(s, [&](std::size_t i) { return s[i].speed; }),
+      kinematic_noise(s, heading).value_or(0)};
+}
+
+double smoothing_width(double sigma, double step, double rate_noise) {
+  // The analysis reads a rate as the difference of two consecutive smoothed values over the
+  // step. On equally spaced samples the smoothed value is Σ ℓⱼ yⱼ (the local quadratic's
+  // equivalent kernel); the next one is ℓ shifted by a sample, so the rate's noise is
+  // σ·‖ℓ(j − 1) − ℓ(j)‖ / step.
+  for (double h = step / 2; h < kMaxSmoothingWidth; h += step / 2) {
+    const int reach = static_cast<int>(std::floor(kKernelReach * h / step));
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    for (int j = -reach; j <= reach; ++j) {
+      const double t = j * step;
+      const Eigen::Vector3d basis(1, t, t * t);
+      normal += std::exp(-0.5 * t * t / (h * h)) * basis * basis.transpose();
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+    if (lu.rank() < 3) continue;
+    const Eigen::Vector3d row = lu.inverse().row(0).transpose();
+    const auto kernel = [&](int j) {
+      if (j < -reach || j > reach) return 0.0;
+      const double t = j * step;
+      return std::exp(-0.5 * t * t / (h * h)) * row.dot(Eigen::Vector3d(1, t, t * t));
+    };
+    double sum = 0;
+    for (int j = -reach; j <= reach + 1; ++j) {
+      const double d = kernel(j - 1) - kernel(j);
+      sum += d * d;
+    }
+    if (sigma * std::sqrt(sum) / step <= rate_noise) return h;
+  }
+  return kMaxSmoothingWidth;
+}
+
+std::optional<Trajectory> denoised(const Trajectory& x, const RateNoise& rate_noise) {
+  const NoiseEstimate noise = estimate_noise(x);
+  // A log its own kinematics explain is a simulator's, whatever its step: not measured.
+  if (noise.kinematic <= kNoisyPosition) return std::nullopt;
+  Trajectory out = x;
+  std::vector<AgentState>& s = out.samples;
+  const double step = median_step(s);
+  const auto column = [&](auto get) {
+    std::vector<double> v;
+    for (const AgentState& a : s) v.push_back(get(a));
+    return v;
+  };
+  {
+    const double h = smoothing_width(noise.kinematic, step, rate_noise.position);
+    const std::vector<double> xs = smoothed(s, column([](const AgentState& a) { return a.x; }), h);
+    const std::vector<double> ys = smoothed(s, column([](const AgentState& a) { return a.y; }), h);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s[i].x = xs[i];
+      s[i].y = ys[i];
+    }
+  }
+  if (noise.heading > kNoisyHeading) {
+    const double h = smoothing_width(noise.heading, step, rate_noise.heading);
+    const std::vector<double> hs = smoothed(s, unwrapped_headings(s), h);
+    for (std::size_t i = 0; i < s.size(); ++i) s[i].heading = wrap_angle(hs[i]);
+  }
+  if (noise.speed > kNoisySpeed) {
+    const double h = smoothing_width(noise.speed, step, rate_noise.speed);
+    const std::vector<double> vs =
+        smoothed(s, column([](const AgentState& a) { return a.speed; }), h);
+    for (std::size_t i = 0; i < s.size(); ++i) s[i].speed = vs[i];
+  }
+  return out;
+}
+
+}  // namespace fraccol::risk
