@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -18,7 +19,12 @@ constexpr double kKernelReach = 3.0;  // the Gaussian kernel is cut at ±3h
 constexpr double kStraightStep = 0.005;  // [rad] a step turning by less is straight
 constexpr std::size_t kMinSteps = 10;     // straight steps needed to judge a log
 
-double median(std::vector<double> values);
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
 
 // σ̂ of one column from the third differences of runs of equally spaced samples.
 double column_noise(const std::vector<AgentState>& s, const std::function<double(std::size_t)>& v) {
@@ -42,30 +48,45 @@ std::vector<double> unwrapped_headings(const std::vector<AgentState>& s) {
   return h;
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
+// Each straight step's displacement sideways of its mean heading, to `visit`: the steps that
+// turn by at most kStraightStep. A simulator moves a vehicle along its heading — on a
+// straight step by exactly nothing sideways, whatever its speed or its lane's length
+// scaling — but for the jump of a lane change, rare enough for the median; a bend is left
+// out, where the box's reference point moves across the chord. Noise in the positions
+// leaves √2·σ sideways. Returns the number of steps visited.
+template <class Visit>
+std::size_t sideways_steps(const std::vector<AgentState>& s, Visit visit) {
+  std::size_t steps = 0;
+  double h = std::numeric_limits<double>::quiet_NaN(), c = 0, n = 0;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const double turn = wrap_angle(s[i + 1].heading - s[i].heading);
+    if (std::abs(turn) > kStraightStep) continue;
+    if (const double mean = s[i].heading + turn / 2; mean != h) {
+      h = mean;  // a straight road keeps its heading: one sine and cosine
+      c = std::cos(h);
+      n = std::sin(h);
+    }
+    visit(std::abs(-(s[i + 1].x - s[i].x) * n + (s[i + 1].y - s[i].y) * c));
+    ++steps;
+  }
+  return steps;
 }
 
-// σ̂ of the positions across the log's own heading: each step's displacement perpendicular
-// to its mean heading, over the steps that turn by at most kStraightStep. A simulator moves
-// a vehicle along its heading — on a straight step by exactly nothing sideways, whatever its
-// speed or its lane's length scaling — but for the jump of a lane change, rare enough for
-// the median; a bend is left out, where the box's reference point moves across the chord.
-// Noise in the positions leaves √2·σ sideways. nullopt with fewer than kMinSteps steps.
-std::optional<double> kinematic_noise(const std::vector<AgentState>& s,
-                                      const std::vector<double>& heading) {
+// σ̂ of the positions sideways of the log's own heading; nullopt with fewer than kMinSteps
+// straight steps.
+std::optional<double> kinematic_noise(const std::vector<AgentState>& s) {
   std::vector<double> sideways;
-  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    if (std::abs(heading[i + 1] - heading[i]) > kStraightStep) continue;
-    const double h = (heading[i] + heading[i + 1]) / 2;
-    sideways.push_back(
-        std::abs(-(s[i + 1].x - s[i].x) * std::sin(h) + (s[i + 1].y - s[i].y) * std::cos(h)));
-  }
-  if (sideways.size() < kMinSteps) return std::nullopt;
+  if (sideways_steps(s, [&](double d) { sideways.push_back(d); }) < kMinSteps) return std::nullopt;
   return 1.4826 * median(std::move(sideways)) / std::sqrt(2.0);
+}
+
+// Whether kinematic_noise(s) > kNoisyPosition, without sorting: more than half of the
+// straight steps move sideways by more than the median that σ̂ = kNoisyPosition means.
+bool moves_sideways(const std::vector<AgentState>& s) {
+  constexpr double kMedian = kNoisyPosition * 1.4142135623730951 / 1.4826;
+  std::size_t above = 0;
+  const std::size_t steps = sideways_steps(s, [&](double d) { above += d > kMedian; });
+  return steps >= kMinSteps && above > steps / 2;
 }
 
 double median_step(const std::vector<AgentState>& s) {
@@ -112,7 +133,7 @@ NoiseEstimate estimate_noise(const Trajectory& x) {
                column_noise(s, [&](std::size_t i) { return s[i].y; })),
       column_noise(s, [&](std::size_t i) { return heading[i]; }),
       column_noise(s, [&](std::size_t i) { return s[i].speed; }),
-      kinematic_noise(s, heading).value_or(0)};
+      kinematic_noise(s).value_or(0)};
 }
 
 double smoothing_width(double sigma, double step, double rate_noise) {
@@ -147,9 +168,10 @@ double smoothing_width(double sigma, double step, double rate_noise) {
 }
 
 std::optional<Trajectory> denoised(const Trajectory& x, const RateNoise& rate_noise) {
-  const NoiseEstimate noise = estimate_noise(x);
   // A log its own kinematics explain is a simulator's, whatever its step: not measured.
-  if (noise.kinematic <= kNoisyPosition) return std::nullopt;
+  // (Decided first and alone: every clean log of a scene file pays only for this.)
+  if (!moves_sideways(x.samples)) return std::nullopt;
+  const NoiseEstimate noise = estimate_noise(x);
   Trajectory out = x;
   std::vector<AgentState>& s = out.samples;
   const double step = median_step(s);
