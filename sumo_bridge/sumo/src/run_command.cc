@@ -140,6 +140,7 @@ nlohmann::ordered_json timing_json(const RunTiming& t, const ExternalAds* extern
                               {"sink_ms_per_step", 1e3 * t.sink_s / steps},
                               {"pool_wait_s", t.wait_s},
                               {"step_cpu_ms_per_step", 1e3 * t.step_cpu_s / steps},
+                              {"detect_cpu_ms_per_step", 1e3 * t.detect_cpu_s / steps},
                               {"scored_conflicts", t.scored},
                               {"pool_cpu_s", t.pool_cpu_s},
                               {"pool_cpu_ms_per_conflict",

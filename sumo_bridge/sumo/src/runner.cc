@@ -143,8 +143,10 @@ class Run {
     timing_.step_cpu_s += thread_cpu_seconds() - cpu_began_;
     if (options_.detect) {
       start = Clock::now();
+      const double cpu = thread_cpu_seconds();
       detect(t, agents);
       timing_.detect_s += seconds_since(start);
+      timing_.detect_cpu_s += thread_cpu_seconds() - cpu;
       start = Clock::now();
       note_contexts();
       post_ready(t);

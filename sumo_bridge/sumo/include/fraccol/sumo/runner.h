@@ -56,6 +56,7 @@ struct RunTiming {
   double sink_s = 0;    ///< handing scored conflicts on (RunOptions::on_conflict)
   double ads_s = 0;     ///< the ADS step hook (external ADS: observe, round trip, apply)
   double step_cpu_s = 0;  ///< CPU time of the stepping thread in libsumo's step and reading
+  double detect_cpu_s = 0;  ///< CPU time of the stepping thread in detection (as detect_s)
   double wait_s = 0;    ///< waiting for the pool at the end of the run
   long scored = 0;          ///< conflicts scored on the pool (windows long enough)
   double pool_cpu_s = 0;    ///< the pool's CPU time on them: analysis and scoring
