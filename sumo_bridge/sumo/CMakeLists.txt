@@ -4,6 +4,7 @@
 fraccol_add_room(sumo
   SOURCES
     src/external_ads.cc
+    src/footprint_contact.cc
     src/lane_topology.cc
     src/road_context.cc
     src/run_command.cc

@@ -88,26 +88,27 @@ TEST_F(FirstRun, LoggedCollisionsAreCountedBesideSumos) {
   }
   EXPECT_EQ(summary["logged_collisions"], logged);
   EXPECT_EQ(summary["ads_logged_collisions"], ads_logged);
-  // The default run: the ADS's left turn hits an oncoming car in the logs (L1) while SUMO's
-  // junction check reports nothing (README, "Which agents can conflict").
-  EXPECT_EQ(summary["ads_logged_collisions"], 1);
+  // The default run: the ADS's unyielding left turn grazes an oncoming car's logged box, but
+  // not its footprint as SUMO places it at the junction; SUMO reports nothing either (README,
+  // "Footprints"). Its fractional collision stays (L1, certain).
+  EXPECT_EQ(summary["ads_logged_collisions"], 0);
   EXPECT_EQ(summary["sumo_collisions"], 0);
 }
 
-TEST_F(FirstRun, TheGateOnLoggedCollisionsFailsTheRunSumoPasses) {
+TEST_F(FirstRun, TheGateOnLoggedCollisionsAgreesWithSumosAndTheFcGateFails) {
   ASSERT_EQ(code_, 0);
   const fs::path dir = *dir_;
   EXPECT_EQ(fraccol("run --out " + (dir / "gated").string() +
-                        " --budget 'sumo_collisions<=0' --budget 'logged_collisions<=5'",
+                        " --budget 'sumo_collisions<=0' --budget 'ads_logged_collisions<=0'",
                     dir),
             0)
       << slurp(dir / "stdout.txt");
   EXPECT_EQ(fraccol("run --out " + (dir / "gated").string() +
-                        " --budget 'sumo_collisions<=0' --budget 'ads_logged_collisions<=0'",
+                        " --budget 'ads_logged_collisions<=0' --budget 'ads_initiated.fc.total<=0.5'",
                     dir),
             1);
   const std::string out = slurp(dir / "stdout.txt");
-  EXPECT_NE(out.find("budget ads_logged_collisions<=0 broken: ads_logged_collisions = 1"),
+  EXPECT_NE(out.find("budget ads_initiated.fc.total<=0.5 broken: ads_initiated.fc.total = 1"),
             std::string::npos)
       << out;
   EXPECT_NE(out.find("budgets: 1 of 2 held"), std::string::npos) << out;
@@ -149,7 +150,7 @@ TEST_F(FirstRun, ThePrintoutSaysWhatWasFoundWhereAndWhatNext) {
            std::string("run default-s2 (scenario default, release none, seed 2): 40 s simulated"),
            std::string("2 conflicts; fractional collisions: L0 0.000  L1 1.000  L2 0.000  total "
                        "1.000\n"),
-           std::string("collisions in the logged trajectories: 1, the ADS in 1 (logged_collisions, "
+           std::string("collisions in the logged trajectories: 0, the ADS in 0 (logged_collisions, "
                        "ads_logged_collisions); SUMO reported 0 (sumo_collisions)\n"),
            std::string("agent-initiated (1 conflict): modelled humans in the ADS's place fc "
                        "0.000; the ADS itself collided L0 0 L1 0 L2 0, worse than the humans' "

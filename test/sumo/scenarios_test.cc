@@ -338,25 +338,20 @@ TEST_P(FamilyScenario, ExportedContextAloneReproducesEveryConflictsTypeAndRoles)
   }
 }
 
-// Precision (issue 11): every logged collision is one SUMO reports too, or one whose
-// difference from SUMO's is explained in the README.
-TEST_P(FamilyScenario, EveryLoggedCollisionIsSumosOrExplained) {
+// Precision (issue 11): every logged collision is one SUMO reports too. The ADS's unyielding
+// left turn in ads_unprotected_turn grazes the oncoming car's logged box at one step (22.9 s)
+// while SUMO's footprints, along the chord and with their corners cut, do not touch: it is
+// no logged collision (footprint_contact.h; README, "Footprints").
+TEST_P(FamilyScenario, EveryLoggedCollisionIsSumos) {
   const Family& f = GetParam();
   const FamilyRun& run = run_of(f.name);
   ASSERT_EQ(run.result.code, 0) << run.result.err;
   const auto sumo = collision_pairs(slurp(run.dir / "run" / "sumo-collisions.xml"));
-  // The ADS's unyielding left turn grazes the oncoming car by 2.4 cm at one sample: SUMO draws
-  // the turning ADS along the chord from its rear point to its front, 2.6 cm shorter on this
-  // 12 m-radius turn than the 4.5 m box of its logged trajectory (README, "Footprints"; most
-  // likely the reason).
-  const std::set<std::pair<std::string, std::string>> explained =
-      f.name == "ads_unprotected_turn" ? std::set{sorted_pair("ads", "oncoming")}
-                                       : std::set<std::pair<std::string, std::string>>{};
   const Table& t = run.conflicts;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (t.cell(r, "logged_severity") == "none") continue;
     const auto pair = sorted_pair(t.cell(r, "initiator"), t.cell(r, "responder"));
-    EXPECT_TRUE(sumo.contains(pair) || explained.contains(pair))
+    EXPECT_TRUE(sumo.contains(pair))
         << t.cell(r, "scene_id") << " " << pair.first << " " << pair.second << " "
         << t.cell(r, "conflict_type") << ": a logged collision SUMO does not report";
   }

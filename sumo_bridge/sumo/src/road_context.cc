@@ -159,14 +159,7 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
     k.prediction.kind = risk::PathKind::kStraight;
     return;
   }
-  const TopologyLane* before = nullptr;
-  if (k.s < behind && k.previous >= 0) {
-    const TopologyLane& p = topology_.lane(k.previous);
-    const bool leads_here = std::any_of(p.links.begin(), p.links.end(), [&](const LaneLink& l) {
-      return l.first == k.lane;
-    });
-    if (leads_here && p.shape.size() >= 2) before = &p;
-  }
+  const TopologyLane* before = k.s < behind ? lane_before(k) : nullptr;
   k.path_begin = points_.size();
   bool straight = true;
   risk::Vec2 first_dir = risk::Vec2::Zero();
@@ -328,6 +321,46 @@ bool RoadContext::may_meet(int a, int b) const {
 
 risk::PathPrediction RoadContext::prediction(int handle) const {
   return tracks_[static_cast<std::size_t>(handle)].prediction;
+}
+
+namespace {
+
+// The point at arclength s of a lane's centre line.
+risk::Vec2 point_on_lane(const TopologyLane& lane, double s) {
+  std::size_t j = 0;
+  while (j + 2 < lane.shape.size() && lane.arclength[j + 1] < s) ++j;
+  const double l = lane.arclength[j + 1] - lane.arclength[j];
+  const double f = std::clamp((s - lane.arclength[j]) / l, 0.0, 1.0);
+  return lane.shape[j] + f * (lane.shape[j + 1] - lane.shape[j]);
+}
+
+}  // namespace
+
+// The lane before the track's, when the vehicle came from it and it leads to the track's lane.
+const TopologyLane* RoadContext::lane_before(const Track& k) const {
+  if (k.previous < 0) return nullptr;
+  const TopologyLane& p = topology_.lane(k.previous);
+  const bool leads_here = std::any_of(p.links.begin(), p.links.end(),
+                                      [&](const LaneLink& l) { return l.first == k.lane; });
+  return leads_here && p.shape.size() >= 2 ? &p : nullptr;
+}
+
+std::optional<risk::Vec2> RoadContext::back_position(int handle, double length) const {
+  const Track& k = tracks_[static_cast<std::size_t>(handle)];
+  if (k.person || k.lane < 0) return std::nullopt;
+  const TopologyLane& here = topology_.lane(k.lane);
+  if (k.s >= length) return point_on_lane(here, k.s - length);
+  const TopologyLane* before = lane_before(k);
+  if (before == nullptr || before->length() < length - k.s) return std::nullopt;
+  return point_on_lane(*before, before->length() - (length - k.s));
+}
+
+bool RoadContext::on_junction_lane(int handle, double length) const {
+  const Track& k = tracks_[static_cast<std::size_t>(handle)];
+  if (k.person || k.lane < 0) return false;
+  if (topology_.lane(k.lane).kind == LaneKind::kInternal) return true;
+  const TopologyLane* before = k.s < length ? lane_before(k) : nullptr;
+  return before != nullptr && before->kind == LaneKind::kInternal;
 }
 
 std::span<const int> RoadContext::lanes(int handle) const {

@@ -1,5 +1,6 @@
 #include "fraccol/sumo/runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -21,8 +22,10 @@
 #include "fraccol/risk/conflict_detector.h"
 #include "fraccol/risk/trajectory_store.h"
 #include "fraccol/sumo/cpu_clock.h"
+#include "fraccol/sumo/footprint_contact.h"
 #include "fraccol/sumo/sumo_actors.h"
 #include "fraccol/sumo/sumo_agents.h"
+#include "fraccol/sumo/sumo_boundary.h"
 #include "fraccol/sumo/sumo_session.h"
 #include "fraccol/sumo/lane_topology.h"
 #include "fraccol/sumo/road_context.h"
@@ -60,6 +63,7 @@ struct Slot {
   AgentContext context_a, context_b;
   ConflictRecord record;
   bool a_initiates = true;
+  bool logged_contact_stands = true;  ///< SUMO's geometry shows it (footprint_contact.h)
   double more_until = 0;          ///< > window_end: record until then, then score
   std::exception_ptr error;       ///< a scoring failure, rethrown on the stepping thread
   std::chrono::nanoseconds cpu{0};  ///< the workers' CPU time on it, both passes (timing.json)
@@ -114,7 +118,7 @@ class Run {
     }
     info_.sim_seconds = t;
     info_.complete = !stop.load() && !ads_stopped_;
-    for (const risk::Episode& e : detector_.flush()) pending_.push_back(e);
+    for (const risk::Episode& e : detector_.flush()) close(e);
     for (const risk::Episode& e : pending_) post(e, t);
     pending_.clear();
     const Clock::time_point start = Clock::now();
@@ -149,6 +153,7 @@ class Run {
       timing_.detect_cpu_s += thread_cpu_seconds() - cpu;
       start = Clock::now();
       note_contexts();
+      note_footprints(agents);
       post_ready(t);
       extend_ready(t, false);
       timing_.case_s += seconds_since(start);
@@ -185,15 +190,54 @@ class Run {
     }
     const std::span<const risk::AgentSnapshot> snapshots = store_.record(t, observations_);
     road_.update(t, agents, snapshots);
+    std::fill(index_.begin(), index_.end(), kAbsent);
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const auto h = static_cast<std::size_t>(snapshots[i].handle);
       if (h >= person_.size()) person_.resize(h + 1, false);
       person_[h] = agents[i].person;
+      if (h >= index_.size()) index_.resize(h + 1, kAbsent);
+      index_[h] = i;
     }
     // Only agents whose lanes can meet, each predicted along its road.
-    for (const risk::Episode& e : detector_.step(t, snapshots, &road_, &road_)) {
-      pending_.push_back(e);
+    for (const risk::Episode& e : detector_.step(t, snapshots, &road_, &road_)) close(e);
+  }
+
+  // A closed episode waits for its after-window, with what SUMO's geometry showed of it.
+  void close(const risk::Episode& e) {
+    pending_.push_back(e);
+    const auto it = footprints_.find({e.a, e.b});
+    if (it == footprints_.end()) return;
+    closed_footprints_[{e.a, e.b, e.t_first}] = it->second;
+    footprints_.erase(it);
+  }
+
+  // Each open pair at this step as SUMO's geometry has it: where either vehicle is on a
+  // junction lane, their footprints as SUMO tests them there (footprint_contact.h).
+  void note_footprints(const std::vector<SumoAgent>& agents) {
+    for (const auto& [a, b] : detector_.open_pairs()) {
+      const std::size_t i = index_[static_cast<std::size_t>(a)];
+      const std::size_t j = index_[static_cast<std::size_t>(b)];
+      if (i == kAbsent || j == kAbsent) continue;  // one of them has left
+      const SumoAgent& x = agents[i];
+      const SumoAgent& y = agents[j];
+      const bool junction =
+          road_.on_junction_lane(a, x.length) || road_.on_junction_lane(b, y.length);
+      // SUMO tests a vehicle against a person with the box along its chord, corners uncut.
+      const bool vehicles = !x.person && !y.person;
+      footprints_[{a, b}].note(junction,
+                               convex_polygons_overlap(footprint(a, x, junction, vehicles),
+                                                       footprint(b, y, junction, vehicles)));
     }
+  }
+
+  // The agent's logged box, or at a junction step a vehicle's footprint as SUMO places it
+  // (with its shape's cut corners against another vehicle).
+  std::vector<risk::Vec2> footprint(int handle, const SumoAgent& a, bool junction,
+                                    bool against_vehicle) const {
+    if (!junction || a.person) return agent_footprint(a, std::nullopt, false);
+    const bool cut =
+        against_vehicle && sumo_shape_cuts_corners(libsumo::Vehicle::getShapeClass(a.id));
+    return agent_footprint(a, road_.back_position(handle, a.length), cut);
   }
 
   // Posts the closed episodes whose after-window has elapsed.
@@ -232,9 +276,15 @@ class Run {
     slot->b = store_.window(e.b, t0, t1);
     slot->context_a = take_context(e.a, e.b, e.a);
     slot->context_b = take_context(e.a, e.b, e.b);
+    if (const auto it = closed_footprints_.find({e.a, e.b, e.t_first});
+        it != closed_footprints_.end()) {
+      slot->logged_contact_stands = it->second.logged_contact_stands();
+      closed_footprints_.erase(it);
+    }
     if (slot->a.samples.size() < 2 || slot->b.samples.size() < 2) return;  // too short
     slot->handle_a = e.a;
     slot->handle_b = e.b;
+
     slot->window_end = t1;
     slot->t_last = e.t_last;
     ConflictRecord& r = slot->record;
@@ -357,6 +407,8 @@ class Run {
   void score_slot(Slot& slot) const {
     ConflictRecord& r = slot.record;
     r.score = risk::score_conflict(r.conflict, model_, options_.score);
+    // A contact of the logged boxes that SUMO's footprints never show is no logged collision.
+    if (!slot.logged_contact_stands) r.score.logged = risk::RolloutOutcome{};
     if (r.ads_role != AdsRole::kNeither) r.ads_severity = r.score.logged.level;
   }
 
@@ -412,6 +464,10 @@ class Run {
   std::atomic<long> passes_done_{0};   ///< pool passes over (workers)
   std::vector<risk::AgentObservation> observations_;
   std::vector<bool> person_;  ///< by handle
+  static constexpr std::size_t kAbsent = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> index_;  ///< by handle: its index in this step's agents, or kAbsent
+  std::map<std::pair<int, int>, EpisodeFootprints> footprints_;  ///< open pairs
+  std::map<std::tuple<int, int, double>, EpisodeFootprints> closed_footprints_;  ///< by episode
   std::vector<risk::Episode> pending_;
   std::map<std::tuple<int, int, int>, AgentContext> contexts_;
   std::vector<std::unique_ptr<Slot>> slots_;

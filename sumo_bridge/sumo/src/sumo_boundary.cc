@@ -35,6 +35,31 @@ double sumo_lane_pos_from_centre(double centre_pos, double length) {
   return centre_pos + 0.5 * length;
 }
 
+bool sumo_shape_cuts_corners(std::string_view shape_class) {
+  return shape_class == "passenger" || shape_class == "passenger/sedan" ||
+         shape_class == "passenger/hatchback" || shape_class == "passenger/wagon" ||
+         shape_class == "passenger/van";
+}
+
+std::vector<risk::Vec2> sumo_footprint(const risk::Vec2& front, const risk::Vec2& back,
+                                       double width, bool cut_corners) {
+  const risk::Vec2 axis = back - front;
+  const double chord = axis.norm();
+  if (chord <= 0) return {};
+  const risk::Vec2 side = risk::Vec2(-axis.y(), axis.x()) / chord;  // one side, unit
+  const double half = 0.5 * width;
+  if (!cut_corners) {
+    return {front + half * side, back + half * side, back - half * side, front - half * side};
+  }
+  // The ends 0.3·width to each side of the axis, the sides 0.5·width out from 10 % to 90 %
+  // of the chord (SUMO: the side line scaled by 0.8 about its middle).
+  const double end = 0.3 * width;
+  const risk::Vec2 near = front + 0.1 * axis;
+  const risk::Vec2 far = front + 0.9 * axis;
+  return {front + end * side, near + half * side, far + half * side, back + end * side,
+          back - end * side,  far - half * side,  near - half * side, front - end * side};
+}
+
 risk::AgentType agent_type_from_vclass(std::string_view vclass) {
   using risk::AgentType;
   static constexpr std::array<std::pair<std::string_view, AgentType>, 9> kClasses = {{

@@ -12,6 +12,7 @@
 // step. An agent on no known lane may meet anyone and is predicted at its yaw rate.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
 
   bool may_meet(int a, int b) const override;
   risk::PathPrediction prediction(int handle) const override;
+
+  /// SUMO's back position of a tracked vehicle of `length` (MSVehicle::getBackPosition): the
+  /// point of its lane's centre line `length` behind its front, or of the lane before where
+  /// the rear is still on it; nullopt for a person, an unknown lane, or a rear farther back.
+  std::optional<risk::Vec2> back_position(int handle, double length) const;
+  /// Whether the vehicle's front, or its rear (`length` behind), is on a junction's internal
+  /// lane.
+  bool on_junction_lane(int handle, double length) const;
 
   /// The lanes an agent may be on within the horizon (empty: unknown), for tests.
   std::span<const int> lanes(int handle) const;
@@ -68,6 +77,7 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
   void locate(Track& k, const risk::Vec2& front, bool anywhere);
   int next_lane(Track& k, int lane, int route_index);
   void gather(Track& k, const SumoAgent& a);
+  const TopologyLane* lane_before(const Track& k) const;
 
   const LaneTopology& topology_;
   double span_;

@@ -4,8 +4,10 @@
 // its angle in degrees clockwise from north; fraccol uses the box centre and radians
 // counter-clockwise from +x (east). Every conversion lives here, with round-trip tests.
 #include <string_view>
+#include <vector>
 
 #include "fraccol/risk/agent.h"
+#include "fraccol/risk/geometry.h"
 #include "fraccol/risk/trajectory.h"
 
 namespace fraccol::sumo_bridge {
@@ -30,6 +32,20 @@ SumoPose sumo_pose_from_state(const risk::AgentState& state, double length);
 /// Lane position SUMO uses for an agent (its front bumper, e.g. a vehicle's departPos) whose
 /// box centre is `centre_pos` metres along a straight lane.
 double sumo_lane_pos_from_centre(double centre_pos, double length);
+
+/// Whether SUMO draws a vehicle of this shape class (libsumo VehicleType::getShapeClass:
+/// "passenger", "passenger/sedan", "passenger/hatchback", "passenger/wagon",
+/// "passenger/van") with its corners cut off in the footprint it tests at junctions.
+bool sumo_shape_cuts_corners(std::string_view shape_class);
+
+/// The footprint SUMO tests for collisions at junctions (MSVehicle::getBoundingPoly), in
+/// network coordinates, corners counter-clockwise or clockwise in order: the box of `width`
+/// along the chord from its back position `back` to its front bumper `front` (on a curved
+/// lane shorter than the vehicle's length; MSVehicle::getBoundingBox), and for the passenger
+/// shapes the octagon inside it whose ends are 0.6·width wide and whose sides are the full
+/// width over the middle 80 % of the chord. Empty when front and back coincide.
+std::vector<risk::Vec2> sumo_footprint(const risk::Vec2& front, const risk::Vec2& back,
+                                       double width, bool cut_corners);
 
 /// SUMO vehicle class → fraccol agent type ("passenger", "truck", "bus", "motorcycle",
 /// "bicycle", "pedestrian" and their relatives; anything else counts as a passenger car).
