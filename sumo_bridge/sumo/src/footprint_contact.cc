@@ -42,8 +42,8 @@ bool convex_polygons_overlap(std::span<const risk::Vec2> a, std::span<const risk
 std::vector<risk::Vec2> agent_footprint(const SumoAgent& a, const std::optional<risk::Vec2>& back,
                                         bool cut_corners) {
   if (back && !a.person) {
-    const SumoPose front = sumo_pose_from_state(a.state, a.length);
-    std::vector<risk::Vec2> f = sumo_footprint({front.x, front.y}, *back, a.width, cut_corners);
+    std::vector<risk::Vec2> f =
+        sumo_footprint(sumo_front_from_state(a.state, a.length), *back, a.width, cut_corners);
     if (!f.empty()) return f;
   }
   const risk::OrientedBox box{{a.state.x, a.state.y}, a.state.heading, a.length, a.width};

@@ -23,10 +23,7 @@ constexpr double kStraightSine = 0.005;
 // Margin added to the distance a vehicle covers within the horizon, and behind its rear [m].
 constexpr double kReachMargin = 2.0;
 
-risk::Vec2 front_of(const SumoAgent& a) {
-  const SumoPose p = sumo_pose_from_state(a.state, a.length);
-  return {p.x, p.y};
-}
+risk::Vec2 front_of(const SumoAgent& a) { return sumo_front_from_state(a.state, a.length); }
 
 // Projection of p on segment i of a lane: arclength and distance.
 struct Projection {

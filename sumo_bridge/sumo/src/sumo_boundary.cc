@@ -25,9 +25,12 @@ risk::AgentState agent_state_from_sumo(double t, const SumoPose& pose, double sp
   return risk::AgentState{t, centre.x(), centre.y(), heading, speed};
 }
 
+risk::Vec2 sumo_front_from_state(const risk::AgentState& state, double length) {
+  return risk::Vec2(state.x, state.y) + 0.5 * length * risk::direction(state.heading);
+}
+
 SumoPose sumo_pose_from_state(const risk::AgentState& state, double length) {
-  const risk::Vec2 front =
-      risk::Vec2(state.x, state.y) + 0.5 * length * risk::direction(state.heading);
+  const risk::Vec2 front = sumo_front_from_state(state, length);
   return SumoPose{front.x(), front.y(), sumo_angle_from_heading(state.heading)};
 }
 

@@ -28,6 +28,8 @@ risk::AgentState agent_state_from_sumo(double t, const SumoPose& pose, double sp
                                        double length);
 /// The inverse: the pose SUMO would report for a state (e.g. to place an agent).
 SumoPose sumo_pose_from_state(const risk::AgentState& state, double length);
+/// Its position alone, the front bumper (what tracking along a lane needs every step).
+risk::Vec2 sumo_front_from_state(const risk::AgentState& state, double length);
 
 /// Lane position SUMO uses for an agent (its front bumper, e.g. a vehicle's departPos) whose
 /// box centre is `centre_pos` metres along a straight lane.
