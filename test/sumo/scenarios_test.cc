@@ -215,6 +215,22 @@ std::vector<std::size_t> rows_between(const Table& t, const std::string& a, cons
   return rows;
 }
 
+// The logged collisions of a run's conflicts.csv that SUMO did not report (issue 11's
+// precision check), one description each.
+std::vector<std::string> unreported_logged_collisions(
+    const Table& t, const std::set<std::pair<std::string, std::string>>& sumo) {
+  std::vector<std::string> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.cell(r, "logged_severity") == "none") continue;
+    const auto pair = sorted_pair(t.cell(r, "initiator"), t.cell(r, "responder"));
+    if (!sumo.contains(pair)) {
+      out.push_back(t.cell(r, "scene_id") + " " + pair.first + " " + pair.second + " " +
+                    t.cell(r, "conflict_type"));
+    }
+  }
+  return out;
+}
+
 class FamilyScenario : public ::testing::TestWithParam<Family> {};
 
 TEST_P(FamilyScenario, ProducesItsConflictWithTheExpectedRolesAndPointOfReaction) {
@@ -347,14 +363,7 @@ TEST_P(FamilyScenario, EveryLoggedCollisionIsSumos) {
   const FamilyRun& run = run_of(f.name);
   ASSERT_EQ(run.result.code, 0) << run.result.err;
   const auto sumo = collision_pairs(slurp(run.dir / "run" / "sumo-collisions.xml"));
-  const Table& t = run.conflicts;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.cell(r, "logged_severity") == "none") continue;
-    const auto pair = sorted_pair(t.cell(r, "initiator"), t.cell(r, "responder"));
-    EXPECT_TRUE(sumo.contains(pair))
-        << t.cell(r, "scene_id") << " " << pair.first << " " << pair.second << " "
-        << t.cell(r, "conflict_type") << ": a logged collision SUMO does not report";
-  }
+  EXPECT_EQ(unreported_logged_collisions(run.conflicts, sumo), std::vector<std::string>{});
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FamilyScenario, ::testing::ValuesIn(kFamilies),
@@ -445,6 +454,25 @@ TEST(ScenarioRun, RunsAUsersSumocfgUnchangedWithTheAdsOnTop) {
     EXPECT_FALSE(fs::exists(cfg_dir / output)) << output;
     EXPECT_GT(fs::file_size(dir / "run" / "sumo" / output), 0u) << output;
   }
+}
+
+// Precision on a configuration of other origin (issue 11): on Debian's A10KW motorway
+// junction every logged collision is one SUMO reports. The one that was not, truck8 entering
+// the sharp left merge :2620251424_0_1 beside rampEast.7 at 93.5 s (its boxes meet only
+// between SUMO's 0.5 s steps, interpolated), is none: at SUMO's steps its footprints never
+// touch (README, "Footprints").
+TEST(ScenarioRun, OnAUsersSumocfgEveryLoggedCollisionIsSumos) {
+  const fs::path dir = root_dir() / "sumocfg_precision";
+  const Result r = fraccol("run " + (kScenarios / "sumocfg_a10kw.yaml").string() + " --end 120 --out " +
+                               (dir / "run").string(),
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto sumo = collision_pairs(slurp(dir / "run" / "sumo-collisions.xml"));
+  const Table t = read_table(dir / "run" / "conflicts.csv");
+  EXPECT_EQ(unreported_logged_collisions(t, sumo), std::vector<std::string>{});
+  const std::vector<std::size_t> truck8 = rows_between(t, "truck8", "rampEast.7");
+  ASSERT_FALSE(truck8.empty()) << "the conflict of truck8 and rampEast.7 is gone";
+  for (std::size_t row : truck8) EXPECT_EQ(t.cell(row, "logged_severity"), "none");
 }
 
 TEST(ScenarioRun, OutputsASumocfgDeclaresLandInTheRunDirectory) {
