@@ -229,7 +229,9 @@ const std::string& checks_csv_header() {
   return header;
 }
 
-std::string run_verify(const VerifyArgs& args) {
+std::string run_verify(const VerifyArgs& args) { return verify_and_write(args).text; }
+
+VerifyOutcome verify_and_write(const VerifyArgs& args) {
   const fs::path* model = args.model ? &*args.model : nullptr;
   const fs::path* meta = args.meta ? &*args.meta : nullptr;
   require_not_an_input(args.out,
@@ -255,9 +257,11 @@ std::string run_verify(const VerifyArgs& args) {
   const std::string table_and_intervals =
       table_text(table) + '\n' + intervals_text(intervals, args.bootstrap);
   write_text(args.out / "table.txt", table_and_intervals);
-  write_summary_json(args.out / "verify.json", verify_json(args, v, table, intervals));
+  VerifyOutcome outcome{checks_text(v) + '\n' + table_and_intervals,
+                        verify_json(args, v, table, intervals)};
+  write_summary_json(args.out / "verify.json", outcome.summary);
   plot_table(args);
-  return checks_text(v) + '\n' + table_and_intervals;
+  return outcome;
 }
 
 }  // namespace fraccol::sumo_bridge

@@ -17,6 +17,7 @@
 #include "fraccol/risk/message_text.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/benchmark/benchmark_generator.h"
+#include "fraccol/benchmark/benchmark_split.h"
 #include "fraccol/corpus/export_command.h"
 
 namespace fraccol::sumo_bridge {
@@ -210,6 +211,31 @@ std::string run_benchmark(const BenchmarkArgs& args) {
                      "'unreacted' needs a population model file; SUMO drivers have no "
                      "no-reaction episode");
   }
+  if (args.calibrate_scenes && !args.calibrate_on) {
+    throw InputError("", 0, "--calibrate-scenes", "needs --calibrate-on SEED (the fit sample)");
+  }
+  if (args.calibrate_scenes && *args.calibrate_scenes < 1) {
+    throw InputError("", 0, "--calibrate-scenes", "must be at least 1");
+  }
+  if (args.calibrate_on && *args.calibrate_on == args.seed) {
+    throw InputError("", 0, "--calibrate-on",
+                     fmt::format("must differ from --seed {}: the fit and test samples would be "
+                                 "the same scenes",
+                                 args.seed));
+  }
+  std::optional<nlohmann::ordered_json> calibration;
+  if (args.calibrate_on) {
+    require_not_an_input(args.out,
+                         {"fit", "fit/scenes.csv", "fit/meta.csv", "fit/benchmark.json",
+                          "fit/model.yaml", "fit/calibration.json", "verify-literature",
+                          "verify-calibrated"},
+                         "--out", {&population_file});
+    // The fit sample and its calibration first: a sample that cannot be fitted (exit 2)
+    // leaves the test sample unwritten.
+    const std::string fit = run_benchmark(fit_sample_args(args));
+    spdlog::info("benchmark: fit sample: {}", fit);
+    calibration = calibrate_fit_sample(args);
+  }
 
   const Selection selection(args.scenes, args.collision_share);
   const std::uint64_t limit = std::max<std::uint64_t>(kMinCandidateLimit,
@@ -250,7 +276,7 @@ std::string run_benchmark(const BenchmarkArgs& args) {
   nlohmann::ordered_json share = {
       {"requested", args.collision_share ? nlohmann::ordered_json(*args.collision_share) : nullptr},
       {"realised", double(kept.all.collisions()) / double(kept.all.scenes)}};
-  const nlohmann::ordered_json summary = {
+  nlohmann::ordered_json summary = {
       {"population", population_json(population)},
       {"seed", args.seed},
       {"families", family_names},
@@ -272,16 +298,22 @@ std::string run_benchmark(const BenchmarkArgs& args) {
       {"initial_conditions", conditions_json(families)},
       {"notes", notes()},
   };
-  AtomicFile json(args.out / "benchmark.json");
-  json.stream() << summary.dump(2) << '\n';
   scenes.commit();
   meta.commit();
+  std::optional<OutOfSample> split;
+  if (calibration) {
+    split = score_out_of_sample(args, *calibration);
+    summary["out_of_sample"] = split->json;
+  }
+  AtomicFile json(args.out / "benchmark.json");
+  json.stream() << summary.dump(2) << '\n';
   json.commit();
   return fmt::format(
       "benchmark: {} scenes ({} colliding: L0 {}, L1 {}, L2 {}) kept of {} candidates ({} "
       "colliding) -> {}",
       kept.all.scenes, kept.all.collisions(), kept.all.gt[0], kept.all.gt[1], kept.all.gt[2],
-      candidates.all.scenes, candidates.all.collisions(), args.out.string());
+      candidates.all.scenes, candidates.all.collisions(), args.out.string()) +
+         (split ? "\n" + split->text : std::string());
 }
 
 }  // namespace fraccol::sumo_bridge

@@ -31,6 +31,12 @@ Subcommand add_benchmark(CLI::App& app, CarryOutBenchmark carry_out) {
       ->check(CLI::IsMember({"reacted", "unreacted"}))
       ->capture_default_str();
   cmd->add_option("--seed", bench.seed, "Seed")->capture_default_str();
+  cmd->add_option("--calibrate-on", bench.calibrate_on,
+                  "Fit/test split: calibrate on the unselected stream of this seed (into "
+                  "DIR/fit), verify these scenes with the literature and calibrated models");
+  cmd->add_option("--calibrate-scenes", bench.calibrate_scenes,
+                  "Scenes of the fit sample (default: --scenes); needs --calibrate-on")
+      ->check(CLI::PositiveNumber);
   return {cmd, [o, carry_out = std::move(carry_out)] {
             o->bench.source_dir = source_dir();
             std::stringstream names(o->families);

@@ -15,6 +15,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "fraccol/assessment/bootstrap.h"
 #include "fraccol/offline/score_command.h"
 
@@ -36,5 +38,14 @@ const std::string& checks_csv_header();
 /// is written; std::runtime_error when an output cannot be written. Returns the text for
 /// stdout: the per-check summary, the table and the bootstrap intervals.
 std::string run_verify(const VerifyArgs& args);
+
+/// What run_verify writes and prints: its stdout text and verify.json's content (for a
+/// command that verifies as part of its work, `fraccol benchmark --calibrate-on`).
+struct VerifyOutcome {
+  std::string text;
+  nlohmann::ordered_json summary;
+};
+/// run_verify, returning the summary too (same outputs, same errors).
+VerifyOutcome verify_and_write(const VerifyArgs& args);
 
 }  // namespace fraccol::sumo_bridge

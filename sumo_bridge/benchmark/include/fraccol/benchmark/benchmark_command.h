@@ -1,7 +1,8 @@
 #pragma once
 // `fraccol benchmark --out DIR --scenes N [--collision-share P] [--population P]
-// [--families F,…] [--responder-log reacted|unreacted] [--seed S]`: a
-// synthetic naturalistic benchmark (issue 5).
+// [--families F,…] [--responder-log reacted|unreacted] [--seed S] [--calibrate-on SEED
+// [--calibrate-scenes M]]`: a synthetic naturalistic benchmark (issue 5), with an optional
+// fit/test split (issue 16, benchmark_split.h).
 // Generates labelled conflict scenes in SUMO (benchmark_generator.h) and writes, each file
 // complete or absent:
 //   DIR/scenes.csv      the scenes in the SCENES.csv format (README "Formats")
@@ -21,6 +22,10 @@
 // episode — the same scene with the responder never reacting — labelled with the reacting
 // human's outcome: logs that do not already hold the reaction the scorer models, as in a
 // replay where the responder did not respond. The default, reacted, writes what happened.
+// --calibrate-on SEED adds the out-of-sample check of a calibrated responder model
+// (benchmark_split.h): DIR/fit/ (the fit sample, its model.yaml and calibration.json),
+// DIR/verify-literature/ and DIR/verify-calibrated/ (`fraccol verify` of DIR's scenes by
+// each model), and benchmark.json "out_of_sample" with the rows; the summary prints them.
 // Same arguments ⇒ byte-identical outputs.
 #include <cstddef>
 #include <cstdint>
@@ -41,6 +46,9 @@ struct BenchmarkArgs {
   std::vector<std::string> families;      ///< empty: all four
   std::string responder_log = "reacted";  ///< "reacted" or "unreacted"
   std::uint64_t seed = 1;
+  /// The fit sample's seed (≠ seed): calibrate on it, verify on these scenes.
+  std::optional<std::uint64_t> calibrate_on;
+  std::optional<std::size_t> calibrate_scenes;  ///< the fit sample's size; nullopt: scenes
   std::filesystem::path source_dir;       ///< holds networks/ and scenarios/
 };
 
