@@ -90,16 +90,22 @@ done
 
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
-def ranks(x):
+def ranks(x):  # average ranks of ties
     order = sorted(range(len(x)), key=lambda i: x[i])
     r = [0.0] * len(x)
-    for k, i in enumerate(order): r[i] = float(k)
+    k = 0
+    while k < len(order):
+        end = k
+        while end + 1 < len(order) and x[order[end + 1]] == x[order[k]]: end += 1
+        for i in order[k:end + 1]: r[i] = (k + end) / 2
+        k = end + 1
     return r
 def spearman(a, b):
     ra, rb = ranks(a), ranks(b)
-    n, ma, mb = len(a), sum(ranks(a)) / len(a), sum(ranks(b)) / len(b)
+    ma, mb = sum(ra) / len(ra), sum(rb) / len(rb)
     cov = sum((x - ma) * (y - mb) for x, y in zip(ra, rb))
     return cov / (sum((x - ma) ** 2 for x in ra) * sum((y - mb) ** 2 for y in rb)) ** 0.5
+out = sys.argv[1]
 print()
 print("| population | group | timing | usable (n) | Spearman ρ(timing, steady deceleration) | mean deceleration [m/s²] |")
 print("|---|---|---|---|---|---|")
