@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -229,6 +230,74 @@ TEST(Calibrate, NoReactingRespondersIsBadInputAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "calibration.json"));
 }
 
+// A parameter's marginal over a grid: value → summed weight.
+std::map<double, double> marginal(const std::vector<fraccol::risk::Reaction>& grid,
+                                  double fraccol::risk::Reaction::*field) {
+  std::map<double, double> m;
+  for (const fraccol::risk::Reaction& r : grid) m[r.*field] += r.weight;
+  return m;
+}
+
+void expect_same_marginal(const std::map<double, double>& a, const std::map<double, double>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (auto i = a.begin(), j = b.begin(); i != a.end(); ++i, ++j) {
+    EXPECT_DOUBLE_EQ(i->first, j->first);
+    EXPECT_NEAR(i->second, j->second, 1e-12);
+  }
+}
+
+// --keep jerk --keep decel: the timing is fitted as without it, the braking magnitude is
+// the literature model's (its own bins where its family has none: the truck's deceleration
+// is N(4.7, 1.44) in 10 bins, the file's `bins: 10`), and the fits stay in the report.
+TEST(Calibrate, KeepWritesTheLiteratureBrakingAndFitsTheTiming) {
+  using fraccol::risk::Reaction;
+  const fs::path dir = fraccol::test::fresh_test_dir("calibrate");
+  known_reactions(40).write(dir);
+  {
+    std::string scenes = slurp(dir / "scenes.csv");
+    for (std::size_t at; (at = scenes.find(",resp,passenger,")) != std::string::npos;) {
+      scenes.replace(at, 16, ",resp,truck,");
+    }
+    std::ofstream(dir / "scenes.csv") << scenes;
+  }
+  const std::string in = "calibrate --scenes " + (dir / "scenes.csv").string() + " --meta " +
+                         (dir / "meta.csv").string() + " --inattentive none --out ";
+  ASSERT_EQ(run_fraccol(in + (dir / "fitted.yaml").string(), dir), 0) << slurp(dir / "stderr.txt");
+  ASSERT_EQ(run_fraccol(in + (dir / "kept.yaml").string() + " --report " +
+                            (dir / "kept.json").string() + " --keep jerk --keep decel",
+                        dir),
+            0)
+      << slurp(dir / "stderr.txt");
+  const auto truck = fraccol::risk::AgentType::kTruck;
+  const auto group = fraccol::risk::ConflictGroup::kCutIn;
+  const auto fitted_model = fraccol::risk::load_behaviour_model(dir / "fitted.yaml");
+  const auto kept_model = fraccol::risk::load_behaviour_model(dir / "kept.yaml");
+  const auto& fitted = fitted_model.response(truck, group).grid;
+  const auto& kept = kept_model.response(truck, group).grid;
+  const auto literature =
+      fraccol::risk::parse_behaviour_model(fraccol::risk::default_model_yaml(), "default");
+  const auto& lit = literature.response(truck, group).grid;
+  expect_same_marginal(marginal(kept, &Reaction::timing), marginal(fitted, &Reaction::timing));
+  expect_same_marginal(marginal(kept, &Reaction::jerk), marginal(lit, &Reaction::jerk));
+  expect_same_marginal(marginal(kept, &Reaction::decel), marginal(lit, &Reaction::decel));
+  EXPECT_EQ(marginal(kept, &Reaction::decel).size(), 10u);
+  const std::string yaml = slurp(dir / "kept.yaml");
+  EXPECT_NE(yaml.find("# [L] not fitted (--keep decel): the embedded literature model's "
+                      "responders.truck.default.decel"),
+            std::string::npos)
+      << yaml;
+  int reported = 0;
+  const auto report = nlohmann::json::parse(slurp(dir / "kept.json"));
+  for (const auto& f : report["fits"]) {
+    if (f["parameter"] == "jerk" || f["parameter"] == "decel") {
+      EXPECT_EQ(f["status"], "fitted") << f;
+      EXPECT_TRUE(f.contains("written")) << f;
+      ++reported;
+    }
+  }
+  EXPECT_EQ(reported, 4);  // default and cut_in
+}
+
 TEST(Calibrate, BadArgumentsAndRowsExit2) {
   const fs::path dir = fraccol::test::fresh_test_dir("calibrate");
   known_reactions(40).write(dir);
@@ -244,6 +313,7 @@ TEST(Calibrate, BadArgumentsAndRowsExit2) {
   expect_bad("--family jerk=gamma" + out, "unknown family 'gamma'");
   expect_bad("--family speed=normal" + out, "unknown parameter 'speed'");
   expect_bad("--family jerk" + out, "not PARAM=FAMILY");
+  expect_bad("--keep hrt" + out, "unknown parameter 'hrt' (allowed: jerk, decel)");
   expect_bad("--out " + (dir / "meta.csv").string(), "--out");
   // A meta row for a scene the scene file lacks: the meta file, its row, the field.
   std::ofstream(dir / "meta.csv", std::ios::app) << "ghost,init,resp,2,cut_in,none\n";

@@ -117,30 +117,44 @@ TEST(CalibrationBenchmark, FitTestSplitCalibratesOnOneSeedAndVerifiesAnothersSce
   ASSERT_EQ(tested.size(), 60u);
   for (const std::string& scene : tested) EXPECT_FALSE(fit.count(scene));
 
-  // calibrate and verify by hand on the same files give the same model and the same rows.
-  ASSERT_EQ(test::run_fraccol("calibrate --scenes " + b + "/fit/scenes.csv --meta " + b +
-                                  "/fit/meta.csv --out " + (dir / "model.yaml").string(),
+  // calibrate and verify by hand on the same files give the same models and the same rows:
+  // the full calibration and the timing only (the literature's braking magnitude).
+  const std::string calibrate =
+      "calibrate --scenes " + b + "/fit/scenes.csv --meta " + b + "/fit/meta.csv --out ";
+  ASSERT_EQ(test::run_fraccol(calibrate + (dir / "model.yaml").string(), dir), 0)
+      << test::slurp(dir / "stderr.txt");
+  ASSERT_EQ(test::run_fraccol(calibrate + (dir / "model_timing.yaml").string() + " --report " +
+                                  (dir / "calibration_timing.json").string() +
+                                  " --keep jerk --keep decel",
                               dir),
             0)
       << test::slurp(dir / "stderr.txt");
   EXPECT_EQ(test::slurp(dir / "model.yaml"), test::slurp(dir / "b/fit/model.yaml"));
+  EXPECT_EQ(test::slurp(dir / "model_timing.yaml"), test::slurp(dir / "b/fit/model_timing.yaml"));
   const nlohmann::json split =
       nlohmann::json::parse(test::slurp(dir / "b/benchmark.json"))["out_of_sample"];
   EXPECT_EQ(split["fit"]["seed"], 4);
   EXPECT_EQ(split["test"]["seed"], 5);
-  ASSERT_EQ(split["rows"].size(), 2u);
-  for (const auto& [i, model] : {std::pair{0, std::string()},
-                                 std::pair{1, " --model " + (dir / "model.yaml").string()}}) {
+  const struct {
+    const char* name;
+    std::string model;
+    const char* split_dir;
+  } models[] = {{"literature", "", "verify-literature"},
+                {"calibrated", " --model " + (dir / "model.yaml").string(), "verify-calibrated"},
+                {"calibrated_timing", " --model " + (dir / "model_timing.yaml").string(),
+                 "verify-calibrated-timing"}};
+  ASSERT_EQ(split["rows"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
     const fs::path out = dir / ("verify" + std::to_string(i));
     ASSERT_EQ(test::run_fraccol("verify --scenes " + b + "/scenes.csv --meta " + b +
-                                    "/meta.csv --out " + out.string() + model,
+                                    "/meta.csv --out " + out.string() + models[i].model,
                                 dir),
               0)
         << test::slurp(dir / "stderr.txt");
     const nlohmann::json v = nlohmann::json::parse(test::slurp(out / "verify.json"));
     const nlohmann::json& iv = v["bootstrap"]["intervals"];
-    const nlohmann::json& row = split["rows"][static_cast<std::size_t>(i)];
-    EXPECT_EQ(row["model"], i == 0 ? "literature" : "calibrated");
+    const nlohmann::json& row = split["rows"][i];
+    EXPECT_EQ(row["model"], models[i].name);
     EXPECT_EQ(row["gt_collisions"], iv["ground_truth"]["point"]);
     EXPECT_EQ(row["fc"], iv["fractional"]);
     EXPECT_EQ(row["fc_minus_gt"], iv["fractional_minus_ground_truth"]);
@@ -148,11 +162,12 @@ TEST(CalibrationBenchmark, FitTestSplitCalibratesOnOneSeedAndVerifiesAnothersSce
     EXPECT_EQ(row["most_probable_is_gt"]["passed"], v["checks"]["most_probable_is_gt"]["passed"]);
     // The verify directories the split leaves are those of the by-hand runs.
     EXPECT_EQ(test::slurp(out / "checks.csv"),
-              test::slurp(dir / "b" / (i == 0 ? "verify-literature" : "verify-calibrated") /
-                          "checks.csv"));
+              test::slurp(dir / "b" / models[i].split_dir / "checks.csv"));
   }
-  // The two models differ on these scenes (else the comparison above proves little).
+  // The three models differ on these scenes (else the comparison above proves little).
   EXPECT_NE(split["rows"][0]["fc"], split["rows"][1]["fc"]);
+  EXPECT_NE(split["rows"][1]["fc"], split["rows"][2]["fc"]);
+  EXPECT_NE(split["rows"][0]["fc"], split["rows"][2]["fc"]);
 }
 
 TEST(CalibrationBenchmark, FitSampleOfTheTestSeedOrWithoutASeedIsBadInput) {

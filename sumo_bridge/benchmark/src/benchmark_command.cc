@@ -227,8 +227,9 @@ std::string run_benchmark(const BenchmarkArgs& args) {
   if (args.calibrate_on) {
     require_not_an_input(args.out,
                          {"fit", "fit/scenes.csv", "fit/meta.csv", "fit/benchmark.json",
-                          "fit/model.yaml", "fit/calibration.json", "verify-literature",
-                          "verify-calibrated"},
+                          "fit/model.yaml", "fit/calibration.json", "fit/model_timing.yaml",
+                          "fit/calibration_timing.json", "verify-literature",
+                          "verify-calibrated", "verify-calibrated-timing"},
                          "--out", {&population_file});
     // The fit sample and its calibration first: a sample that cannot be fitted (exit 2)
     // leaves the test sample unwritten.

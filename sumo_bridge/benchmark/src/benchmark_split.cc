@@ -12,6 +12,22 @@ namespace {
 
 using nlohmann::ordered_json;
 
+// The models of the rows: the literature one, the calibrated one and the calibrated timing
+// with the literature's braking magnitude (calibrate --keep jerk --keep decel).
+struct SplitModel {
+  const char* name;
+  const char* model_file;   ///< under DIR/fit; nullptr: the embedded literature model
+  const char* report_file;  ///< calibrate's report under DIR/fit
+  const char* verify_dir;   ///< under DIR
+  bool keep_magnitude;
+};
+constexpr SplitModel kSplitModels[] = {
+    {"literature", nullptr, nullptr, "verify-literature", false},
+    {"calibrated", "model.yaml", "calibration.json", "verify-calibrated", false},
+    {"calibrated_timing", "model_timing.yaml", "calibration_timing.json",
+     "verify-calibrated-timing", true},
+};
+
 std::filesystem::path fit_dir(const BenchmarkArgs& test) { return test.out / "fit"; }
 
 // One model's row from its verify.json.
@@ -37,7 +53,7 @@ std::string row_text(const ordered_json& row) {
                 : fmt::format("{:.1f} [{:.1f}, {:.1f}]", p, lo, hi);
   };
   return fmt::format(
-      "  {:<10}  Sum(fc) {}  Sum(fc) - GT {}  most probable = GT {} ({:.1f} %)  NRM {:.0f}\n",
+      "  {:<17}  Sum(fc) {}  Sum(fc) - GT {}  most probable = GT {} ({:.1f} %)  NRM {:.0f}\n",
       row["model"].get<std::string>(), interval(row["fc"], false),
       interval(row["fc_minus_gt"], true), row["most_probable_is_gt"]["passed"].get<std::size_t>(),
       100 * row["most_probable_is_gt"]["share"].get<double>(), row["nrm"]["point"].get<double>());
@@ -58,29 +74,37 @@ BenchmarkArgs fit_sample_args(const BenchmarkArgs& test) {
 }
 
 ordered_json calibrate_fit_sample(const BenchmarkArgs& test) {
-  CalibrateArgs args;
-  args.scenes = fit_dir(test) / "scenes.csv";
-  args.meta = fit_dir(test) / "meta.csv";
-  args.out = fit_dir(test) / "model.yaml";
-  return ordered_json::parse(run_calibrate(args));
+  ordered_json summaries;
+  for (const SplitModel& m : kSplitModels) {
+    if (!m.model_file) continue;
+    CalibrateArgs args;
+    args.scenes = fit_dir(test) / "scenes.csv";
+    args.meta = fit_dir(test) / "meta.csv";
+    args.out = fit_dir(test) / m.model_file;
+    args.report = fit_dir(test) / m.report_file;
+    if (m.keep_magnitude) args.keep = {"jerk", "decel"};
+    summaries[m.name] = ordered_json::parse(run_calibrate(args));
+  }
+  return summaries;
 }
 
-OutOfSample score_out_of_sample(const BenchmarkArgs& test, const ordered_json& calibration) {
+OutOfSample score_out_of_sample(const BenchmarkArgs& test, const ordered_json& calibrations) {
   ordered_json rows = ordered_json::array();
   ordered_json bootstrap;
   std::string text;
-  for (const char* model : {"literature", "calibrated"}) {
+  for (const SplitModel& m : kSplitModels) {
     VerifyArgs verify;
     verify.scenes = test.out / "scenes.csv";
     verify.meta = test.out / "meta.csv";
-    if (model == std::string("calibrated")) verify.model = calibration["model"].get<std::string>();
-    verify.out = test.out / fmt::format("verify-{}", model);
+    if (m.model_file) verify.model = calibrations[m.name]["model"].get<std::string>();
+    verify.out = test.out / m.verify_dir;
     const VerifyOutcome outcome = verify_and_write(verify);
-    rows.push_back(row_json(model, outcome.summary, verify.out.string()));
+    rows.push_back(row_json(m.name, outcome.summary, verify.out.string()));
     bootstrap = outcome.summary["bootstrap"];
     bootstrap.erase("intervals");
     text += row_text(rows.back());
   }
+  const ordered_json& calibration = calibrations["calibrated"];
   const ordered_json& onset = calibration["counts"]["onset"];
   const auto count = [&](const char* reason) {
     return onset.contains(reason) ? onset[reason].get<std::size_t>() : std::size_t{0};
@@ -93,6 +117,8 @@ OutOfSample score_out_of_sample(const BenchmarkArgs& test, const ordered_json& c
                {"selection", "none: the first N candidates, reactions as logged"},
                {"model", calibration["model"]},
                {"report", calibration["report"]},
+               {"model_timing", calibrations["calibrated_timing"]["model"]},
+               {"report_timing", calibrations["calibrated_timing"]["report"]},
                {"counts", calibration["counts"]},
                {"types", calibration["types"]},
                {"inattentive", calibration["inattentive"]}}},

@@ -40,6 +40,10 @@ Subcommand add_calibrate(CLI::App& app) {
                   "auto: fit the inattentive mixture and keep it if its BIC is lower; none")
       ->check(CLI::IsMember({"auto", "none"}))
       ->capture_default_str();
+  cmd->add_option("--keep", c.keep,
+                  "jerk or decel: write the embedded literature model's value instead of the "
+                  "fit (the fit is still reported)")
+      ->type_name("PARAM");
   return {cmd, [o] {
             for (const std::string& f : o->families) {
               const std::size_t eq = f.find('=');

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/calibration.h"
@@ -35,6 +36,7 @@ using json = nlohmann::ordered_json;
 constexpr double kQuantile9999 = 3.719;  // Φ⁻¹(0.9999), as distribution.h's unclipped range
 constexpr std::array<std::string_view, 4> kParameters = {"hrt", "jerk", "decel", "alpha"};
 constexpr std::array<std::string_view, 4> kFamilies = {"auto", "normal", "lognormal", "pmf"};
+constexpr std::array<std::string_view, 2> kKeepable = {"jerk", "decel"};
 
 // One conflict's measurement, with Markkula's timing points where the looming onset exists.
 struct Record {
@@ -201,6 +203,26 @@ json record_json(const Record& r) {
   return j;
 }
 
+// The literature model's distribution of `parameter` for (type, key), as it writes it; for
+// a group key only when the literature model gives that group its own.
+std::optional<KeptParameter> literature_parameter(const YAML::Node& literature,
+                                                  risk::AgentType type, const std::string& key,
+                                                  const std::string& parameter) {
+  const std::string type_name(risk::to_string(type));
+  const YAML::Node group = literature["responders"][type_name][key];
+  if (!group || !group[parameter]) return std::nullopt;
+  // A family without its own bins has the literature file's, not this file's.
+  YAML::Node spec = YAML::Clone(group[parameter]);
+  if (spec.IsMap() && !spec["values"] && !spec["bins"] && literature["bins"]) {
+    spec["bins"] = literature["bins"];
+  }
+  YAML::Emitter flow;
+  flow << YAML::Flow << spec;
+  return KeptParameter{parameter, flow.c_str(),
+                       fmt::format("the embedded literature model's responders.{}.{}.{}",
+                                   type_name, key, parameter)};
+}
+
 void check_args(const CalibrateArgs& args) {
   for (const auto& [p, f] : args.families) {
     if (std::find(kParameters.begin(), kParameters.end(), p) == kParameters.end()) {
@@ -215,6 +237,13 @@ void check_args(const CalibrateArgs& args) {
     }
     if (p == "alpha" && f == "lognormal") {
       throw InputError("", 0, "--family", "alpha can be negative: normal, pmf or auto");
+    }
+  }
+  for (const std::string& p : args.keep) {
+    if (std::find(kKeepable.begin(), kKeepable.end(), p) == kKeepable.end()) {
+      throw InputError("", 0, "--keep",
+                       "unknown parameter '" + p + "' (allowed: " + risk::join_names(kKeepable) +
+                           ")");
     }
   }
   if (args.bins < 1 || args.bins > 10000) {
@@ -275,6 +304,7 @@ std::string run_calibrate(const CalibrateArgs& args) {
     if (r.m.hrt) ++profile_counts[std::string(risk::to_string(r.m.profile))];
   }
 
+  const YAML::Node literature = YAML::Load(risk::default_model_yaml());
   CalibratedModel model;
   model.bins = args.bins;
   model.severity = risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>").severity;
@@ -292,7 +322,7 @@ std::string run_calibrate(const CalibrateArgs& args) {
     for (risk::ConflictGroup g : risk::kAllConflictGroups) keys.emplace_back(risk::to_string(g));
     bool any = false;
     for (const std::string& key : keys) {
-      GroupFits g{key, false, {}};
+      GroupFits g{key, false, {}, {}};
       for (std::string_view pv : kParameters) {
         const std::string p(pv);
         const auto it = obs.find({type, key, p});
@@ -313,7 +343,10 @@ std::string run_calibrate(const CalibrateArgs& args) {
                                   "maximum of the family asked for";
         }
         entry["candidates"] = tried;
-        if (fit) {
+        if (fit && args.keep.count(p)) {
+          entry["chosen"] = risk::to_string(fit->fit.family);
+          entry["written"] = fmt::format("no: --keep {}, the literature model's value is written", p);
+        } else if (fit) {
           entry["chosen"] = risk::to_string(fit->fit.family);
           if (p == "alpha") g.markkula = true;
           if (p == "hrt") hrt_slots.push_back({model.types.size(), t.groups.size(), g.params.size(), it->second});
@@ -321,17 +354,23 @@ std::string run_calibrate(const CalibrateArgs& args) {
         }
         fits.push_back(entry);
       }
-      if (!g.params.empty() || key == "default") t.groups.push_back(std::move(g));
+      for (const std::string& p : args.keep) {
+        if (auto k = literature_parameter(literature, type, key, p)) g.kept.push_back(*k);
+      }
+      if (!g.params.empty() || !g.kept.empty() || key == "default") t.groups.push_back(std::move(g));
     }
     if (!any) continue;
     const GroupFits& d = t.groups.front();
     const auto has = [&](const char* p) {
       return std::any_of(d.params.begin(), d.params.end(),
-                         [&](const ParameterFit& f) { return f.parameter == p; });
+                         [&](const ParameterFit& f) { return f.parameter == p; }) ||
+             std::any_of(d.kept.begin(), d.kept.end(),
+                         [&](const KeptParameter& k) { return k.parameter == p; });
     };
     if (!has("hrt") || !has("jerk") || !has("decel")) {
       not_written.push_back({{"agent_type", risk::to_string(type)},
-                             {"reason", "its default needs fitted hrt, jerk and decel"}});
+                             {"reason", "its default needs hrt, jerk and decel, fitted or "
+                                        "(--keep) in the literature model"}});
       while (!hrt_slots.empty() && hrt_slots.back().type == model.types.size()) hrt_slots.pop_back();
       continue;
     }
@@ -405,6 +444,12 @@ std::string run_calibrate(const CalibrateArgs& args) {
       "before the window ended), lnL log-likelihood, AIC/BIC, KS Kolmogorov-Smirnov distance.",
       "Clips are the observed ranges (the maximum-likelihood truncation). A type or group",
       "without enough measurements is not written: it falls back on `default` or is absent."};
+  if (!args.keep.empty()) {
+    model.header.push_back(fmt::format(
+        "[L] = not fitted (--keep {}): the embedded literature model's value, for `default` and",
+        fmt::join(args.keep, ", ")));
+    model.header.push_back("every group it gives its own; the fits are in the report.");
+  }
 
   json counts = {{"scenes", records.size()}, {"onset", onset_counts},
                  {"profile", profile_counts}};
@@ -420,6 +465,7 @@ std::string run_calibrate(const CalibrateArgs& args) {
                  {"min_plateau_samples", risk::kMinPlateauSamples},
                  {"max_rms_m_s", risk::kMaxRms},
                  {"min_conflicts", args.min_conflicts},
+                 {"keep", args.keep},
                  {"bins", args.bins}};
   json out = {{"scenes", args.scenes.string()}, {"meta", args.meta.string()},
               {"model", args.out.string()}, {"method", method}, {"counts", counts},

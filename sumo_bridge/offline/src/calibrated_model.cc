@@ -78,6 +78,10 @@ std::string calibrated_model_yaml(const CalibratedModel& model) {
         y << "      # " << fit_provenance(p.fit) << (p.note.empty() ? "" : "; " + p.note) << '\n'
           << "      " << p.parameter << ": " << parameter_yaml(p.fit, model.bins) << '\n';
       }
+      for (const KeptParameter& k : g.kept) {
+        y << "      # [L] not fitted (--keep " << k.parameter << "): " << k.source << '\n'
+          << "      " << k.parameter << ": " << k.yaml << '\n';
+      }
     }
   }
   return y.str();

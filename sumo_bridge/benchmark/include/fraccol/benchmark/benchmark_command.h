@@ -23,9 +23,10 @@
 // human's outcome: logs that do not already hold the reaction the scorer models, as in a
 // replay where the responder did not respond. The default, reacted, writes what happened.
 // --calibrate-on SEED adds the out-of-sample check of a calibrated responder model
-// (benchmark_split.h): DIR/fit/ (the fit sample, its model.yaml and calibration.json),
-// DIR/verify-literature/ and DIR/verify-calibrated/ (`fraccol verify` of DIR's scenes by
-// each model), and benchmark.json "out_of_sample" with the rows; the summary prints them.
+// (benchmark_split.h): DIR/fit/ (the fit sample, its model.yaml and calibration.json, the
+// timing-only model_timing.yaml and calibration_timing.json), DIR/verify-literature/,
+// DIR/verify-calibrated/ and DIR/verify-calibrated-timing/ (`fraccol verify` of DIR's scenes
+// by each model), and benchmark.json "out_of_sample" with the rows; the summary prints them.
 // Same arguments ⇒ byte-identical outputs.
 #include <cstddef>
 #include <cstdint>

@@ -11,8 +11,11 @@
 // DIR/fit/calibration.json on it. The benchmark's own scenes, the test sample, are then
 // verified (assessment/verify_command.h, default kernel and bootstrap, no table.png) with
 // the literature model (the embedded default) into DIR/verify-literature/ and with the
-// calibrated one into DIR/verify-calibrated/ — the same numbers as `fraccol calibrate` and
-// `fraccol verify` run by hand on those files. Each row: GT collisions, Σfc and Σfc − GT
+// calibrated one into DIR/verify-calibrated/, and a third row calibrates the timing only
+// (`calibrate --keep jerk --keep decel`: the literature's braking magnitude, the measured
+// one being what SUMO's drivers chose in mild conflicts) into DIR/fit/model_timing.yaml,
+// DIR/fit/calibration_timing.json and DIR/verify-calibrated-timing/ — the same numbers as
+// `fraccol calibrate` and `fraccol verify` run by hand on those files. Each row: GT collisions, Σfc and Σfc − GT
 // with verify's percentile-bootstrap 95 % intervals, how many scenes' most probable level
 // is GT, and the no-reaction model's total.
 #include <string>
@@ -27,7 +30,8 @@ namespace fraccol::sumo_bridge {
 /// the population and families of `test`. `test.calibrate_on` is set.
 BenchmarkArgs fit_sample_args(const BenchmarkArgs& test);
 
-/// Calibrates on the generated fit sample (DIR/fit); returns `fraccol calibrate`'s summary.
+/// Calibrates on the generated fit sample (DIR/fit), fully and the timing only; returns
+/// `fraccol calibrate`'s summaries as {"calibrated": …, "calibrated_timing": …}.
 /// risk::InputError (exit 2) when no agent type can be fitted, nothing of the model written.
 nlohmann::ordered_json calibrate_fit_sample(const BenchmarkArgs& test);
 
@@ -38,6 +42,6 @@ struct OutOfSample {
 
 /// Verifies the written test sample (DIR/scenes.csv, DIR/meta.csv) with both models.
 OutOfSample score_out_of_sample(const BenchmarkArgs& test,
-                                const nlohmann::ordered_json& calibration);
+                                const nlohmann::ordered_json& calibrations);
 
 }  // namespace fraccol::sumo_bridge

@@ -21,10 +21,18 @@ struct ParameterFit {
   std::string note;  ///< how the family was chosen (e.g. the other family's AIC)
 };
 
+/// A parameter written as the literature model has it (`calibrate --keep`), not fitted.
+struct KeptParameter {
+  std::string parameter;  ///< jerk or decel
+  std::string yaml;       ///< its distribution as the literature model writes it (flow style)
+  std::string source;     ///< where it was taken from, for the comment
+};
+
 struct GroupFits {
   std::string key;  ///< "default" or a group name (rear_end, cut_in, …)
   bool markkula = false;  ///< write `timing: markkula2016` (an alpha fit is among params)
   std::vector<ParameterFit> params;
+  std::vector<KeptParameter> kept;  ///< written after params
 };
 
 struct TypeFits {
