@@ -3,7 +3,8 @@
 # populations (sumo:eidm, sumo:krauss), `fraccol benchmark --calibrate-on FIT_SEED` calibrates
 # the responder model on the unselected stream of FIT_SEED (the fit sample) and scores the
 # stream of TEST_SEED (the test sample, independent scenes and drivers) with both the
-# literature model (the embedded default) and the calibrated one.
+# literature model (the embedded default), the calibrated one and the calibrated timing with
+# the literature's braking magnitude (`calibrate --keep jerk --keep decel`).
 # Prints a markdown table from each benchmark.json's "out_of_sample": GT collisions, Σfc and
 # Σfc − GT with verify's percentile-bootstrap 95 % intervals, how often the most probable
 # level is GT, the no-reaction model's total, and the fit sample's usable reactions.
@@ -48,8 +49,10 @@ for pop in ["eidm", "krauss"]:
               f"{onset.get('poor_fit', 0)}, not reacted {onset.get('not_reacted', 0)})")
     for row in split["rows"]:
         f, d, nrm, mp = row["fc"], row["fc_minus_gt"], row["nrm"], row["most_probable_is_gt"]
-        calibrated = row["model"] == "calibrated"
-        label = f"calibrated on seed {fit['seed']}" if calibrated else "default (NIEON literature)"
+        calibrated = row["model"] != "literature"
+        label = {"literature": "default (NIEON literature)",
+                 "calibrated": f"calibrated on seed {fit['seed']}",
+                 "calibrated_timing": f"timing calibrated on seed {fit['seed']}, literature braking"}[row["model"]]
         print(f"| sumo:{pop} | {label} | {row['scenes']} ({test['seed']}) | {row['gt_collisions']:.0f} "
               f"| {f['point']:.1f} [{f['lo']:.1f}, {f['hi']:.1f}] "
               f"| {d['point']:+.1f} [{d['lo']:+.1f}, {d['hi']:+.1f}] "

@@ -57,13 +57,14 @@ def density(fit, x):
 
 
 def chosen_fits(report):
-    """{(type, key): [(parameter, fit)]} of every fitted parameter, in report order."""
+    """{(type, key): [(parameter, fit, kept)]} of every fitted parameter, in report order;
+    kept: not written, the literature model's value is (`calibrate --keep`)."""
     out = {}
     for f in report["fits"]:
         if f["status"] != "fitted":
             continue
         fit = next(c for c in f["candidates"] if c["family"] == f["chosen"])
-        out.setdefault((f["agent_type"], f["group"]), []).append((f["parameter"], fit))
+        out.setdefault((f["agent_type"], f["group"]), []).append((f["parameter"], fit, "written" in f))
     return out
 
 
@@ -74,7 +75,7 @@ def plot(report, out_dir):
     for (agent_type, key), params in chosen_fits(report).items():
         fig, axes = plt.subplots(1, len(params), figsize=(3.6 * len(params), 2.8), dpi=common.DPI,
                                  squeeze=False)
-        for ax, (parameter, fit) in zip(axes[0], params):
+        for ax, (parameter, fit, kept) in zip(axes[0], params):
             x = measurements(report["conflicts"], agent_type, key, parameter)
             counts, edges, _ = ax.hist(x, bins=20, density=True, color=measured, alpha=0.75,
                                        label=common.CALIBRATION_NAMES["measured"])
@@ -88,8 +89,8 @@ def plot(report, out_dir):
                 ax.plot(grid, density(fit, grid), color=fitted, lw=2,
                         label=f"{common.CALIBRATION_NAMES['fitted']} ({fit['family']})")
             ax.set_xlabel(UNITS[parameter])
-            ax.set_title(f"n {fit['n']}" + (f", {fit['censored']} censored" if fit["censored"] else ""),
-                         fontsize=9)
+            ax.set_title(f"n {fit['n']}" + (f", {fit['censored']} censored" if fit["censored"] else "")
+                         + (", not written (--keep)" if kept else ""), fontsize=9)
             ax.legend(fontsize=7)
         axes[0][0].set_ylabel("density")
         fig.tight_layout()
@@ -97,7 +98,7 @@ def plot(report, out_dir):
         fig.savefig(png)
         plt.close(fig)
         figures.append((png, f"{agent_type}, {key}: measured reactions (histogram, uncensored) "
-                             f"and the fitted distribution ({', '.join(p for p, _ in params)})."))
+                             f"and the fitted distribution ({', '.join(p for p, _, _ in params)})."))
     return figures
 
 
