@@ -380,10 +380,14 @@ std::string run_calibrate(const CalibrateArgs& args) {
     std::vector<std::string> parts;
     for (const auto& [why, n] : onset_counts) parts.push_back(fmt::format("{} {}", why, n));
     for (const auto& [why, n] : profile_counts) parts.push_back(fmt::format("profile {} {}", why, n));
+    std::vector<std::string> needed;
+    for (const char* p : {"hrt", "jerk", "decel"}) {
+      if (!args.keep.count(p)) needed.emplace_back(p);
+    }
     throw InputError(args.scenes.string(), 0, "speed",
-                     fmt::format("no agent type has {} usable reactions for each of hrt, jerk and "
-                                 "decel ({} scenes: {}); nothing written",
-                                 args.min_conflicts, records.size(),
+                     fmt::format("no agent type has {} usable reactions for each of {} ({} "
+                                 "scenes: {}); nothing written",
+                                 args.min_conflicts, fmt::join(needed, ", "), records.size(),
                                  fmt::join(parts, ", ")));
   }
 
