@@ -7,6 +7,7 @@ fraccol_add_room(assessment
     src/compare_command.cc
     src/junit.cc
     src/prior_comparison.cc
+    src/prior_summary.cc
     src/sensitivity_command.cc
     src/verify_checks.cc
     src/verify_command.cc

@@ -168,6 +168,39 @@ TEST(BudgetParse, PathThatIsNoNumberOfASummary) {
   }
 }
 
+TEST(BudgetParse, AQuantileOverAPriorsDrawnModelsSumsNoConflicts) {
+  for (const std::string text : {"fc.total.q90<=1", "fc.L0.q05<=0", "fc.L1.q50<=1",
+                                 "fc.L2.q95<1", "fc.total.q99>=0", "fc.total.q01==0"}) {
+    const Budget b = parse_budgets({text}).front();
+    EXPECT_TRUE(b.over_prior) << text;
+    EXPECT_FALSE(b.group) << text;
+  }
+  EXPECT_FALSE(parse_budgets({"fc.total<=1"}).front().over_prior);
+}
+
+TEST(BudgetParse, AQuantileThatIsNotOneOfTheBlocksNamesTheNearest) {
+  EXPECT_EQ(parse_error("fc.total.q090<=1"),
+            "<input>: field '--budget': budget 'fc.total.q090<=1': 'q090' is not a quantile over "
+            "a prior's drawn models; fc.total.QUANTILE takes one of q01, q05, q10, q25, q50, q75, "
+            "q90, q95, q99; did you mean 'q90'?");
+  EXPECT_NE(parse_error("fc.L0.p95<=1").find("did you mean 'q95'?"), std::string::npos);
+}
+
+TEST(BudgetParse, AQuantileWithoutAPriorNamesTheFlag) {
+  const std::vector<Budget> budgets = parse_budgets({"fc.total<=1", "fc.total.q90<=1"});
+  try {
+    require_prior_for_quantiles(budgets, false);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const risk::InputError& e) {
+    EXPECT_EQ(e.field(), "--prior");
+    EXPECT_EQ(std::string(e.what()),
+              "<input>: field '--prior': budget 'fc.total.q90<=1' bounds a quantile over the "
+              "models a prior draws; give the prior with --prior FILE");
+  }
+  require_prior_for_quantiles(budgets, true);
+  require_prior_for_quantiles(parse_budgets({"fc.total<=1"}), false);
+}
+
 // ---- evaluation ----------------------------------------------------------------------------
 
 // A summary.json written by hand, in the shape of run_outputs.h.
@@ -201,6 +234,22 @@ TEST(BudgetValue, ReadsTheNumberAtThePath) {
 TEST(BudgetValue, ATypeTheRunNeverSawIsZero) {
   EXPECT_EQ(value_of("by_type.head_on.fc.L0<=0"), 0.0);
   EXPECT_EQ(value_of("by_type.head_on.count<=0"), 0.0);
+}
+
+TEST(BudgetValue, AQuantileIsReadFromThePriorBlock) {
+  ordered_json summary = kSummary;
+  summary["prior"] = {{"draws", 20},
+                      {"fc", {{"total", {{"median", 0.875}, {"q90", 1.25}}},
+                              {"L0", {{"q05", 0.0625}}}}}};
+  const auto value = [&](const std::string& text) {
+    return budget_value(parse_budgets({text}).front(), summary);
+  };
+  EXPECT_EQ(value("fc.total.q90<=1"), 1.25);
+  EXPECT_EQ(value("fc.L0.q05<=1"), 0.0625);
+  EXPECT_EQ(value("fc.total<=1"), 0.875);  // the plain sum is where it was
+  EXPECT_EQ(error_of([&] { value_of("fc.total.q90<=1"); }),
+            "summary.json: field '--budget': budget 'fc.total.q90<=1': fc.total.q90 is not in "
+            "the summary (it has no prior block: run with --prior FILE)");
 }
 
 TEST(BudgetValue, OperatorsAtTheBoundary) {
@@ -459,6 +508,90 @@ TEST(RunGate, ABadBudgetExitsTwoBeforeAnythingRuns) {
             "number of a run's summary.json; e.g. fc.total, fc.L0, ads_initiated.fc.L1, "
             "agent_initiated.fc_human.total, by_type.cut_in.count, by_role.responder.fc.L2, "
             "conflicts, teleports\n");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+// A prior that moves the default run's numbers: a slower or faster reaction, other
+// thresholds (re-scored in full, the kernel moves).
+fs::path write_prior(const fs::path& dir) {
+  const fs::path file = dir / "prior.yaml";
+  std::ofstream(file) << "draws: 20\nseed: 3\nparameters:\n  hrt_scale: {lognormal: [0, 0.2]}\n"
+                         "  l0_threshold: {uniform: [18, 22]}\n";
+  return file;
+}
+
+ordered_json read_json(const fs::path& file) { return ordered_json::parse(slurp(file)); }
+
+TEST(RunGate, AQuantileBudgetOnARunWithAPriorGatesTheDrawnModels) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run", report = dir / "report.xml", prior = write_prior(dir);
+  // Two conflicts: Σ fc is at most 2 under any model, so the first holds and the second breaks.
+  ASSERT_EQ(fraccol("run --out " + run.string() + " --prior " + prior.string() +
+                        " --budget 'fc.total.q90<=2' --budget 'fc.L1.q05>=5' --junit " +
+                        report.string(),
+                    dir),
+            1)
+      << slurp(dir / "stderr.txt");
+  const ordered_json summary = read_json(run / "summary.json");
+  ASSERT_EQ(summary["conflicts"], 2);
+  const ordered_json& block = summary["prior"];
+  EXPECT_EQ(block["draws"], 20);
+  EXPECT_EQ(block["each_draw"].size(), 20u);
+  const double q05 = block["fc"]["L1"]["q05"].get<double>();
+  const std::string xml = slurp(report);
+  EXPECT_NE(xml.find("tests=\"1\" failures=\"1\" errors=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find(fmt::format("message=\"fc.L1.q05&gt;=5 broken: fc.L1.q05 = {:.6g} (over the "
+                                 "20 models drawn from {})\"",
+                                 q05, prior.string())),
+            std::string::npos)
+      << xml;
+  EXPECT_EQ(xml.find("fc.total.q90"), std::string::npos) << xml;  // it held
+  EXPECT_NE(slurp(dir / "stdout.txt").find("budgets: 1 of 2 held"), std::string::npos);
+
+  // The block is the one `fraccol sensitivity RUN --prior` writes for the same directory.
+  ASSERT_EQ(fraccol("sensitivity " + run.string() + " --prior " + prior.string() + " --out " +
+                        (dir / "s").string(),
+                    dir),
+            0)
+      << slurp(dir / "stderr.txt");
+  EXPECT_EQ(block, read_json(dir / "s" / "sensitivity.json")["prior"]);
+  // The prior moved the numbers (otherwise the comparison shows little).
+  EXPECT_LT(block["fc"]["total"]["q05"].get<double>(), block["fc"]["total"]["q95"].get<double>());
+}
+
+TEST(RunGate, AQuantileBudgetWithoutAPriorExitsTwoBeforeAnythingRuns) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run";
+  EXPECT_EQ(fraccol("run --out " + run.string() + " --budget 'fc.total.q90<=1'", dir), 2);
+  EXPECT_EQ(slurp(dir / "stderr.txt"),
+            "fraccol: error: <input>: field '--prior': budget 'fc.total.q90<=1' bounds a "
+            "quantile over the models a prior draws; give the prior with --prior FILE\n");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+TEST(RunGate, AnUnknownQuantileExitsTwoWithTheNearest) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run";
+  EXPECT_EQ(fraccol("run --out " + run.string() + " --prior " + write_prior(dir).string() +
+                        " --budget 'fc.total.q9<=1'",
+                    dir),
+            2);
+  EXPECT_NE(slurp(dir / "stderr.txt").find("field '--budget': budget 'fc.total.q9<=1': 'q9' is "
+                                           "not a quantile"),
+            std::string::npos)
+      << slurp(dir / "stderr.txt");
+  EXPECT_NE(slurp(dir / "stderr.txt").find("did you mean 'q90'?"), std::string::npos);
+  EXPECT_FALSE(fs::exists(run));
+}
+
+TEST(RunGate, ABadPriorExitsTwoNamingItsFileBeforeAnythingRuns) {
+  const fs::path dir = test::fresh_test_dir("fraccol_budget");
+  const fs::path run = dir / "run", prior = dir / "bad.yaml";
+  std::ofstream(prior) << "draws: 10\nparameters:\n  hrt_scale: {uniform: [1.2, 0.8]}\n";
+  EXPECT_EQ(fraccol("run --out " + run.string() + " --prior " + prior.string(), dir), 2);
+  EXPECT_NE(slurp(dir / "stderr.txt").find(prior.string() + ":3: field 'parameters.hrt_scale"),
+            std::string::npos)
+      << slurp(dir / "stderr.txt");
   EXPECT_FALSE(fs::exists(run));
 }
 

@@ -433,5 +433,51 @@ TEST_F(SweepTest, ResumingACompleteSweepGatesEveryRunIntoJunit) {
   EXPECT_EQ(failures, with_conflicts) << failing;
 }
 
+TEST_F(SweepTest, APriorsQuantilesAreGatedOnTheMergedCorpus) {
+  const fs::path dir = test::fresh_test_dir("fraccol_sweep");
+  const fs::path out = dir / "sweep", prior = dir / "prior.yaml";
+  fs::copy(reference().dir, out, fs::copy_options::recursive);
+  // The tiny sweep's rear-ends are Markkula-timed: α moves them.
+  std::ofstream(prior) << "draws: 12\nseed: 4\nparameters:\n"
+                          "  markkula_alpha: {lognormal: [0, 0.3]}\n";
+  const test::Fraccol gated = fraccol(
+      sweep_args(out, {"--resume", "--prior", prior.string(), "--budget", "conflicts<=1000",
+                       "--budget", "fc.total.q95<=1000", "--budget", "fc.total.q05>=1000",
+                       "--junit", (dir / "gate.xml").string()}),
+      dir / "gate.log");
+  EXPECT_EQ(gated.code, 1) << gated.output;
+  const json block = json::parse(read_text(out / "summary.json"))["prior"];
+  EXPECT_EQ(block["draws"], 12);
+  // Four run cases (their budgets held) and the sweep's, which broke the q05 bound.
+  const std::string report = read_text(dir / "gate.xml");
+  EXPECT_NE(report.find("tests=\"5\" failures=\"1\" errors=\"0\""), std::string::npos) << report;
+  EXPECT_NE(report.find("<testcase name=\"tiny\" classname=\"sweep\""), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("fc.total.q05&gt;=1000 broken: fc.total.q05 = "), std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("q95&lt;=1000 broken"), std::string::npos) << report;
+
+  // The same block as `fraccol sensitivity SWEEP --prior` over the merged corpus.
+  const test::Fraccol sensitivity =
+      fraccol({"sensitivity", out.string(), "--prior", prior.string(), "--out",
+               (dir / "s").string()},
+              dir / "s.log");
+  ASSERT_EQ(sensitivity.code, 0) << sensitivity.output;
+  EXPECT_EQ(block, json::parse(read_text(dir / "s" / "sensitivity.json"))["prior"]);
+  EXPECT_LT(block["fc"]["total"]["q05"].get<double>(), block["fc"]["total"]["q95"].get<double>());
+}
+
+TEST_F(SweepTest, AQuantileBudgetWithoutAPriorIsRefusedBeforeAnyRun) {
+  const fs::path dir = test::fresh_test_dir("fraccol_sweep");
+  const fs::path out = dir / "sweep";
+  const test::Fraccol refused =
+      fraccol(sweep_args(out, {"--budget", "fc.L0.q90<=0"}), dir / "refused.log");
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("field '--prior': budget 'fc.L0.q90<=0' bounds a quantile"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
 }  // namespace
 }  // namespace fraccol::sumo_bridge

@@ -13,6 +13,7 @@
 #include "fraccol/risk/message_text.h"
 #include "fraccol/risk/nearest_names.h"
 #include "fraccol/corpus/corpus.h"
+#include "fraccol/assessment/prior_summary.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -161,6 +162,17 @@ double parse_limit(const std::string& text, std::string_view number) {
   return value;
 }
 
+// fc.X.qNN: a quantile of Σ over a prior's drawn models (prior_summary.h). true when the path
+// is one; a path fc.X.NAME whose NAME is no quantile is refused with the nearest.
+bool is_prior_quantile(const std::string& text, const std::vector<std::string>& path) {
+  if (path.size() != 3 || path[0] != "fc" || !fc_level(path[1])) return false;
+  if (prior_quantile(path[2])) return true;
+  bad_budget(text, fmt::format("'{}' is not a quantile over a prior's drawn models; "
+                               "fc.{}.QUANTILE takes one of {}{}",
+                               path[2], path[1], risk::join_names(kPriorQuantiles),
+                               risk::did_you_mean(path[2], kPriorQuantiles)));
+}
+
 Budget parse_budget(const std::string& given) {
   Budget b;
   b.text = std::string(trim(given));
@@ -176,8 +188,9 @@ Budget parse_budget(const std::string& given) {
   if (path.empty()) bad_budget(b.text, "no path before the operator, e.g. fc.total<=1.0");
   b.path = split_path(b.text, path);
   check_names(b.text, b.path);
-  b.group = group_of_path(b.path);
-  if (!b.group && !is_plain_number(b.path)) {
+  b.over_prior = is_prior_quantile(b.text, b.path);
+  b.group = b.over_prior ? std::nullopt : group_of_path(b.path);
+  if (!b.group && !b.over_prior && !is_plain_number(b.path)) {
     bad_budget(b.text, fmt::format("'{}' is not a number of a run's summary.json; e.g. "
                                    "fc.total, fc.L0, ads_initiated.fc.L1, "
                                    "agent_initiated.fc_human.total, by_type.cut_in.count, "
@@ -215,12 +228,22 @@ ordered_json read_summary(const std::filesystem::path& file) {
   }
 }
 
-JunitFailure failure_of(const Budget& b, double value, const std::vector<Culprit>& culprits) {
-  const std::string what = fmt::format("{} broken: {} = {:.6g}", b.text, path_text(b), value);
+// " (over the 200 models drawn from prior.yaml)" for a quantile budget, else "".
+std::string drawn_from(const Budget& b, const ordered_json& summary) {
+  if (!b.over_prior) return "";
+  const ordered_json& prior = summary["prior"];
+  return fmt::format(" (over the {} models drawn from {})", prior.value("draws", 0),
+                     prior.value("file", std::string("the prior")));
+}
+
+JunitFailure failure_of(const Budget& b, double value, const std::vector<Culprit>& culprits,
+                        const std::string& drawn) {
+  const std::string what =
+      fmt::format("{} broken: {} = {:.6g}{}", b.text, path_text(b), value, drawn);
   JunitFailure f;
   f.message = culprits.empty() ? what : what + "; conflicts: " + culprit_list(culprits, kCulpritsShown);
-  f.text = fmt::format("budget {}: {} = {:.17g} (limit {})\n", b.text, path_text(b), value,
-                       risk::number_text(b.limit));
+  f.text = fmt::format("budget {}: {} = {:.17g} (limit {}){}\n", b.text, path_text(b), value,
+                       risk::number_text(b.limit), drawn);
   if (!culprits.empty()) {
     f.text += fmt::format("{} conflicts (scene id, type, ADS role, contribution), largest first:\n  ",
                           culprits.size()) +
@@ -237,6 +260,17 @@ std::vector<Budget> parse_budgets(const std::vector<std::string>& texts) {
   return out;
 }
 
+void require_prior_for_quantiles(const std::vector<Budget>& budgets, bool have_prior) {
+  if (have_prior) return;
+  for (const Budget& b : budgets) {
+    if (!b.over_prior) continue;
+    throw InputError("", 0, "--prior",
+                     fmt::format("budget '{}' bounds a quantile over the models a prior draws; "
+                                 "give the prior with --prior FILE",
+                                 b.text));
+  }
+}
+
 double budget_value(const Budget& b, const ordered_json& summary, const std::string& file) {
   const auto not_there = [&](const std::string& why) -> InputError {
     return InputError(file, 0, std::string(kField),
@@ -244,6 +278,13 @@ double budget_value(const Budget& b, const ordered_json& summary, const std::str
   };
   const ordered_json empty = empty_tally();
   const ordered_json* node = &summary;
+  if (b.over_prior) {
+    const auto prior = summary.find("prior");
+    if (prior == summary.end() || !prior->is_object()) {
+      throw not_there("is not in the summary (it has no prior block: run with --prior FILE)");
+    }
+    node = &*prior;
+  }
   for (std::size_t i = 0; i < b.path.size(); ++i) {
     if (!node->is_object()) {
       throw not_there(fmt::format("is not in the summary ('{}' is not an object)", joined(b.path, i)));
@@ -325,7 +366,7 @@ JunitCase gate_run(const std::filesystem::path& run_dir, const std::vector<Budge
       }
       culprits = group_culprits(*b.group, *conflicts);
     }
-    c.failures.push_back(failure_of(b, value, culprits));
+    c.failures.push_back(failure_of(b, value, culprits, drawn_from(b, summary)));
   }
   return c;
 }

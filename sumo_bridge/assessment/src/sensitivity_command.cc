@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "fraccol/assessment/prior_summary.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/corpus.h"
 #include "fraccol/corpus/results_csv.h"
@@ -126,42 +127,6 @@ ordered_json variation_json(const risk::VariationResult& r, const risk::SweepTot
           {"rank", rank}};
 }
 
-// The prior's summary: per level the median and 90 % interval of Σ over the drawn models,
-// what was drawn and each draw's sums.
-ordered_json prior_json(const risk::PriorSweep& prior) {
-  ordered_json entries = ordered_json::array();
-  for (const risk::PriorEntry& e : prior.prior().entries) {
-    static constexpr std::array<const char*, 3> kFamilies = {"uniform", "normal", "lognormal"};
-    ordered_json entry = {{"key", e.key},
-                          {"family", kFamilies[static_cast<std::size_t>(e.family)]},
-                          {"parameters", {e.a, e.b}}};
-    entry["clip"] = e.clip ? ordered_json({e.clip->first, e.clip->second}) : ordered_json(nullptr);
-    entries.push_back(entry);
-  }
-  ordered_json fc;
-  for (std::size_t i = 0; i < kLevelKeys.size(); ++i) {
-    std::vector<double> sums;
-    for (const risk::LevelSums& s : prior.sums()) sums.push_back(i < 3 ? s.by_level[i] : s.total());
-    fc[kLevelKeys[i]] = {{"median", rounded_number(risk::quantile(sums, 0.5))},
-                         {"q05", rounded_number(risk::quantile(sums, 0.05))},
-                         {"q95", rounded_number(risk::quantile(sums, 0.95))}};
-  }
-  ordered_json draws = ordered_json::array();
-  for (std::size_t d = 0; d < prior.sums().size(); ++d) {
-    ordered_json values = ordered_json::array();
-    for (double v : prior.values()[d]) values.push_back(rounded_number(v));
-    draws.push_back({{"values", values}, {"fc", levels_json(prior.sums()[d])}});
-  }
-  return {{"file", prior.prior().file},
-          {"draws", prior.prior().draws},
-          {"seed", prior.prior().seed},
-          {"method", prior.reweighted() ? "reweight" : "rescore"},
-          {"parameters", entries},
-          {"quantiles", "linear between order statistics, h = (K - 1) p"},
-          {"fc", fc},
-          {"each_draw", draws}};
-}
-
 ordered_json sensitivity_json(const SensitivityArgs& args, const risk::SensitivitySweep& sweep,
                               const std::vector<std::size_t>& order,
                               const risk::PriorSweep* prior) {
@@ -196,7 +161,7 @@ ordered_json sensitivity_json(const SensitivityArgs& args, const risk::Sensitivi
           {"probe_step", risk::kProbeStep},
           {"variations", variations},
           {"tornado", tornado},
-          {"prior", prior ? prior_json(*prior) : ordered_json(nullptr)}};
+          {"prior", prior ? prior_block(*prior) : ordered_json(nullptr)}};
 }
 
 void write_csv(std::ostream& out, const risk::SensitivitySweep& sweep) {
@@ -283,15 +248,7 @@ std::string run_sensitivity(const SensitivityArgs& args) {
   csv.commit();
   json.commit();
   std::string text = tornado_text(sweep, order);
-  if (prior) {
-    const ordered_json fc = prior_json(*prior)["fc"];
-    text += fmt::format(
-        "prior {} ({} drawn models): sum of fc median {} [90 %: {}, {}], L0 median {} "
-        "[{}, {}]\n",
-        prior->prior().file, prior->prior().draws, fc["total"]["median"].dump(),
-        fc["total"]["q05"].dump(), fc["total"]["q95"].dump(), fc["L0"]["median"].dump(),
-        fc["L0"]["q05"].dump(), fc["L0"]["q95"].dump());
-  }
+  if (prior) text += prior_line(prior_block(*prior));
   return text;
 }
 

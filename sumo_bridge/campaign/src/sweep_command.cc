@@ -17,8 +17,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/error.h"
+#include "fraccol/risk/model_prior.h"
 #include "fraccol/assessment/budget.h"
+#include "fraccol/assessment/prior_summary.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/common/child_process.h"
 #include "fraccol/common/exit_codes.h"
@@ -399,12 +402,25 @@ class Sweep {
 
 int run_sweep(const SweepArgs& args, const std::atomic<bool>& stop, std::ostream& out,
               std::ostream& err) {
+  const fs::path* prior_file = args.prior ? &*args.prior : nullptr;
   require_not_an_input(args.out, {"corpus.sqlite", "summary.json", "runs.csv"}, "--out",
-                       {&args.sweep});
+                       {&args.sweep, prior_file});
   const SweepPlan plan = load_sweep(args.sweep, args.source_dir);
   const Shard shard = args.shard ? parse_shard(*args.shard) : Shard{};
   const std::vector<std::size_t> runs = shard_runs(plan.runs.size(), shard);
-  const std::vector<Budget> budgets = parse_budgets(args.budgets);
+  std::vector<Budget> budgets = parse_budgets(args.budgets);
+  require_prior_for_quantiles(budgets, args.prior.has_value());
+  // Quantile budgets bound the sweep's own summary (its merged corpus); the others each run's.
+  std::vector<Budget> sweep_budgets;
+  std::erase_if(budgets, [&](const Budget& b) {
+    if (b.over_prior) sweep_budgets.push_back(b);
+    return b.over_prior;
+  });
+  // The runs score with the embedded default model; the prior is drawn against it.
+  const risk::BehaviourModel model =
+      risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>");
+  std::optional<risk::ModelPrior> prior;
+  if (args.prior) prior = risk::load_model_prior(*args.prior, model);
   prepare_directory(args, plan_json(plan, shard, runs));
 
   // Runs complete from an earlier attempt are kept; every other run directory is redone.
@@ -455,15 +471,30 @@ int run_sweep(const SweepArgs& args, const std::atomic<bool>& stop, std::ostream
     } else {
       parts.failed.push_back({r.run_id, message});
     }
-    if (!args.junit && budgets.empty()) continue;
+    if (!args.junit && budgets.empty() && sweep_budgets.empty()) continue;
     JunitCase c = ok ? gate_run(dir, budgets) : failed_run_case(r.run_id, r.scenario, message);
     c.seconds = s.wall_seconds;
     over_budget = over_budget || !c.failures.empty();
     cases.push_back(std::move(c));
   }
   const SweepTotals totals = write_sweep_outputs(parts, args.out);
+  ordered_json prior_summary;
+  if (prior) {  // --prior: the merged corpus re-scored under each drawn model
+    ordered_json summary = read_json(args.out / "summary.json").value();
+    prior_summary = corpus_prior_block(args.out, model, std::move(*prior));
+    summary["prior"] = prior_summary;
+    write_summary_json(args.out / "summary.json", summary);
+  }
+  if (!sweep_budgets.empty()) {
+    JunitCase c = gate_run(args.out, sweep_budgets);
+    c.name = plan.name;
+    c.classname = "sweep";
+    over_budget = over_budget || !c.failures.empty();
+    cases.push_back(std::move(c));
+  }
   if (args.junit) write_junit(*args.junit, plan.name, cases);
   print_sweep_totals(out, plan.name, totals);
+  if (args.prior) out << prior_line(prior_summary);
   if (totals.failed > 0) {
     err << fmt::format("{} of {} runs failed (see {})\n", totals.failed, runs.size(),
                        (args.out / "summary.json").string());

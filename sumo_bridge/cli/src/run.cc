@@ -50,6 +50,10 @@ Subcommand add_run(CLI::App& app, CarryOutRun carry_out) {
                   "CI budget PATH OP NUMBER on summary.json, e.g. 'fc.total<=1.0' "
                   "(repeatable; exit 1 when one is exceeded)");
   cmd->add_option("--junit", run.junit, "Write the budgets' JUnit XML report here");
+  cmd->add_option("--prior", run.prior,
+                  "Model prior YAML (as sensitivity --prior): re-score the run's conflicts under "
+                  "each drawn model; summary.json gets their quantiles, which budgets can bound, "
+                  "e.g. 'fc.total.q90<=1.0'");
   cmd->add_option("--ads-listen", run.ads_listen,
                   "External ADS: listen on HOST:PORT (port 0: a free one; implies policy "
                   "external)");

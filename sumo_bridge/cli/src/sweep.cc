@@ -26,7 +26,13 @@ Subcommand add_sweep(CLI::App& app) {
   cmd->add_option("--budget", sweep->budgets,
                   "CI budget on each run's summary.json, e.g. 'fc.total<=1.0' "
                   "(repeatable; exit 1 when one is exceeded)");
-  cmd->add_option("--junit", sweep->junit, "Write a JUnit XML report, one case per run");
+  cmd->add_option("--junit", sweep->junit,
+                  "Write a JUnit XML report, one case per run (and one for the sweep's quantile "
+                  "budgets)");
+  cmd->add_option("--prior", sweep->prior,
+                  "Model prior YAML (as sensitivity --prior): re-score the merged corpus under "
+                  "each drawn model; summary.json gets their quantiles, which budgets can bound, "
+                  "e.g. 'fc.total.q90<=1.0' (on the sweep, not each run)");
   return {cmd, [sweep] {
             sweep->source_dir = source_dir();
             sweep->binary = std::filesystem::read_symlink("/proc/self/exe");

@@ -13,10 +13,12 @@
 #include "fraccol/risk/aggregate.h"
 #include "fraccol/risk/behaviour_model.h"
 #include "fraccol/risk/error.h"
+#include "fraccol/risk/model_prior.h"
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/common/run_directory.h"
 #include "fraccol/common/temp_files.h"
 #include "fraccol/assessment/budget.h"
+#include "fraccol/assessment/prior_summary.h"
 #include "fraccol/corpus/corpus.h"
 #include "fraccol/common/exit_codes.h"
 #include "fraccol/corpus/run_outputs.h"
@@ -201,12 +203,14 @@ int gate(const RunArgs& args, const std::vector<Budget>& budgets, double seconds
 int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& out) {
   const auto started = std::chrono::steady_clock::now();
   const std::vector<Budget> budgets = parse_budgets(args.budgets);  // before SUMO starts
+  require_prior_for_quantiles(budgets, args.prior.has_value());
   const std::filesystem::path* scenario_file = args.scenario ? &*args.scenario : nullptr;
   const std::filesystem::path* model_file = args.model ? &*args.model : nullptr;
+  const std::filesystem::path* prior_file = args.prior ? &*args.prior : nullptr;
   require_not_an_input(args.out,
                        {"conflicts.csv", "corpus.sqlite", "summary.json", "timing.json",
                         "sumo-collisions.xml", "sumo-errors.log", "ads.log", "report.html"},
-                       "--out", {scenario_file, model_file});
+                       "--out", {scenario_file, model_file, prior_file});
   Scenario scenario =
       args.scenario ? load_scenario(*args.scenario) : default_scenario(args.source_dir);
   if (args.seed) scenario.seed = *args.seed;
@@ -217,6 +221,8 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
   const risk::BehaviourModel model =
       args.model ? risk::load_behaviour_model(*args.model)
                  : risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>");
+  std::optional<risk::ModelPrior> prior;
+  if (args.prior) prior = risk::load_model_prior(*args.prior, model);
   const RunDirectory directory(args.out);  // ours alone until the run ends; stale files gone
 
   RunOptions options;
@@ -272,13 +278,16 @@ int run_run(const RunArgs& args, const std::atomic<bool>& stop, std::ostream& ou
     std::rethrow_exception(write_error);
   }
   durable_rename(collisions.string() + ".part", collisions);
-  const nlohmann::ordered_json summary = accumulated.json(result.info);
+  nlohmann::ordered_json summary = accumulated.json(result.info);
   sinks.commit(result.info);
+  // --prior: the run's conflicts re-scored from the corpus under each drawn model.
+  if (prior) summary["prior"] = corpus_prior_block(args.out, model, std::move(*prior));
   write_summary_json(args.out / "summary.json", summary);
   // timing.json after finish(), which reads the ADS process's CPU time as the run ends.
   if (external) external->finish(!result.info.complete, summary);
   write_summary_json(args.out / "timing.json", timing_json(result.timing, external.get()));
   print_table(out, result, accumulated, summary, args.out);
+  if (summary.contains("prior")) out << prior_line(summary["prior"]);
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - started;
   const int gated = gate(args, budgets, seconds.count(), out);
   if (external && external->fault()) {

@@ -11,7 +11,9 @@
 //   by_role.<role>.{fc.X,count}           that ADS role
 // with X one of L0, L1, L2 (contribution P(X)) or total (contribution fc); for a count,
 // every conflict counted (contribution fc). Other numbers (teleports, human_better, …) can
-// be budgeted; they name no conflicts.
+// be budgeted; they name no conflicts. `fc.X.qNN` (qNN one of kPriorQuantiles,
+// prior_summary.h) bounds a quantile of Σ over the models a prior draws: the number at
+// prior.fc.X.qNN of a summary written with `--prior`; it names no conflicts either.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -43,13 +45,19 @@ struct Budget {
   BudgetOp op = BudgetOp::kLessEqual;
   double limit = 0;
   std::optional<BudgetGroup> group;  ///< set when the path is a group's count or fc sum
+  bool over_prior = false;  ///< fc.X.qNN: read at prior.fc.X.qNN (a run or sweep with --prior)
 };
 
 /// Parses `--budget` texts (blanks allowed around the parts). risk::InputError, field
 /// "--budget", naming the text and what is wrong: no operator, no path, an unknown path
 /// root, an unknown conflict type or ADS role, a path that is no number of a run's
-/// summary.json (e.g. fc.totl), a limit that is not a finite number.
+/// summary.json (e.g. fc.totl), a quantile that is not one of kPriorQuantiles (with the
+/// nearest), a limit that is not a finite number.
 std::vector<Budget> parse_budgets(const std::vector<std::string>& texts);
+
+/// risk::InputError (field "--prior") naming the first quantile budget when there is one and
+/// `have_prior` is false: a quantile over drawn models needs `--prior FILE`.
+void require_prior_for_quantiles(const std::vector<Budget>& budgets, bool have_prior);
 
 /// The number at the budget's path in a summary.json document. A by_type entry of a type
 /// the run never saw reads as 0 (the summary lists only the types present). risk::InputError

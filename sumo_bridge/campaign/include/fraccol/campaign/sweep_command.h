@@ -38,6 +38,9 @@ struct SweepArgs {
   bool resume = false;
   std::vector<std::string> budgets;           ///< --budget texts (budget.h)
   std::optional<std::filesystem::path> junit; ///< JUnit report: one case per run of the shard
+  /// --prior: a model prior (risk/model_prior.h); the sweep's summary.json gets its `prior`
+  /// block over the merged corpus, and quantile budgets (fc.total.q90) bound that block.
+  std::optional<std::filesystem::path> prior;
   std::filesystem::path source_dir;           ///< networks/ and scenarios/
   std::filesystem::path binary;               ///< the fraccol executable to run children with
   bool terminal = false;                      ///< progress as a redrawn bar (else log lines)

@@ -28,6 +28,9 @@ struct RunArgs {
   ConflictFilterText keep;                        ///< --keep-*: conflicts to keep (default all)
   std::vector<std::string> budgets;               ///< --budget texts (budget.h), checked first
   std::optional<std::filesystem::path> junit;     ///< --junit: JUnit XML report of the gate
+  /// --prior: a model prior (risk/model_prior.h); summary.json gets its `prior` block
+  /// (assessment/prior_summary.h) and budgets may bound its quantiles (fc.total.q90).
+  std::optional<std::filesystem::path> prior;
   /// --ads-listen / --ads-command: drive the ADS from an external program (policy external,
   /// README "Bring your own ADS"), overriding the scenario's `external` settings.
   std::optional<std::string> ads_listen;
