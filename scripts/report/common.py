@@ -34,6 +34,13 @@ MODEL_NAMES = {"fractional": "fractional collisions", "ground_truth": "ground tr
 # distribution indigo.
 CALIBRATION_COLOURS = {"measured": "#6b8e23", "fitted": "#3d2fb5"}
 CALIBRATION_NAMES = {"measured": "measured reactions", "fitted": "fitted distribution"}
+# A sensitivity result's figures (sensitivity.py): the range of Σ fc a parameter's values
+# span teal (a hue of its own: 42° from the no-collision green, 22° from the verify cyan, far
+# from the calibration's indigo, so both sections can share a page), the model's own value
+# black, a prior's median and 90 % interval a mid grey (apart from the responder's dark one).
+SENSITIVITY_COLOURS = {"range": "#1b9e77", "model": "#000000", "prior": "#8c8c8c"}
+SENSITIVITY_NAMES = {"range": "Σ fc over a parameter's values", "model": "the model's own value",
+                     "prior": "a prior's median and 90 % interval"}
 DPI = 110
 
 
@@ -42,13 +49,14 @@ def count(n, noun):
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
-def meanings(levels=(), agents=(), models=(), calibration=()):
-    """[(meaning, colour)] of the levels, agents, verify models and calibration parts a
-    figure colours."""
+def meanings(levels=(), agents=(), models=(), calibration=(), sensitivity=()):
+    """[(meaning, colour)] of the levels, agents, verify models, calibration and sensitivity
+    parts a figure colours."""
     return ([(NAMES[lv], COLOURS[lv]) for lv in levels]
             + [(role, AGENT_COLOURS[role]) for role in agents]
             + [(MODEL_NAMES[m], MODEL_COLOURS[m]) for m in models]
-            + [(CALIBRATION_NAMES[c], CALIBRATION_COLOURS[c]) for c in calibration])
+            + [(CALIBRATION_NAMES[c], CALIBRATION_COLOURS[c]) for c in calibration]
+            + [(SENSITIVITY_NAMES[s], SENSITIVITY_COLOURS[s]) for s in sensitivity])
 
 
 def read_conflicts(db):

@@ -11,6 +11,9 @@ Uses what DIR holds:
   table.png, table.txt, table.csv       the aggregate table of `fraccol verify`
   calibration.json                      a `fraccol calibrate` report: measured reactions
                                         and fitted distributions (calibration.py)
+  sensitivity.json                      a `fraccol sensitivity` result: the tornado and
+                                        Σ P(level) against each varied parameter
+                                        (sensitivity.py)
   report/results.csv, report/rollouts.csv
                                         HRT build-up per conflict (hrt_buildup.py); written
                                         by `fraccol report`, which then calls this script
@@ -37,7 +40,8 @@ import by_type_role  # noqa: E402
 import calibration  # noqa: E402
 import common  # noqa: E402
 import hrt_buildup  # noqa: E402
-import plot_table  # noqa: E402  (scripts/plot_table.py: the colours of the verify table)
+import plot_table  # noqa: E402
+import sensitivity  # noqa: E402  (scripts/plot_table.py: the colours of the verify table)
 
 STYLE = """
 body { font-family: sans-serif; max-width: 1400px; margin: 1.5em auto; padding: 0 1em;
@@ -179,6 +183,27 @@ def calibration_section(directory, out_dir):
                       for png, caption in calibration.plot(report, out_dir)))
 
 
+def sensitivity_section(directory, out_dir):
+    """A `fraccol sensitivity` result (sensitivity.json): the model's sums, a prior's
+    interval, the tornado and Σ P(level) against each varied parameter."""
+    path = os.path.join(directory, "sensitivity.json")
+    if not os.path.isfile(path):
+        return ""
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    fc = doc["fc"]
+    text = (f"<p>{common.count(doc['conflicts'], 'conflict')}; under the model Σ fc "
+            f"{fc['total']:.4g} (L0 {fc['L0']:.4g}, L1 {fc['L1']:.4g}, L2 {fc['L2']:.4g}); "
+            f"{common.count(len(doc['variations']), 'parameter')} varied one at a time")
+    prior = doc.get("prior")
+    if prior:
+        q = prior["fc"]["total"]
+        text += (f"; over {prior['draws']} models drawn from {html.escape(prior['file'])}: "
+                 f"median {q['median']:.4g}, 90 % interval [{q['q05']:.4g}, {q['q95']:.4g}]")
+    return ("<h2>Sensitivity to the model</h2>" + text + ".</p>"
+            + "".join(figure(*f) for f in sensitivity.plot(doc, out_dir)))
+
+
 def conflict_sections(directory, out_dir, db, top):
     """HRT build-up and bird's-eye figures of the `top` conflicts of largest fc."""
     results_csv = os.path.join(out_dir, "results.csv")
@@ -222,6 +247,7 @@ def build(directory, top):
         body.append(by_release(db))
     body.append(table_section(directory))
     body.append(calibration_section(directory, out_dir))
+    body.append(sensitivity_section(directory, out_dir))
     source = db or (summary if os.path.isfile(summary) else None)
     if source:
         by_type, by_role = by_type_role.totals(source)

@@ -8,7 +8,8 @@ varied parameter, read from DIR/sensitivity.json (README "Formats").
   DIR/sensitivity_sweeps.png   one panel per --vary: Σ P(L0), Σ P(L1), Σ P(L2) stacked over
                                the values, the model's value marked
 
-Usage: sensitivity.py DIR   (not yet drawn by `fraccol report`)
+Usage: sensitivity.py DIR   (`fraccol report DIR` draws them too when DIR has a
+sensitivity.json, scripts/report/report.py)
 """
 import json
 import math
@@ -22,9 +23,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import COLLISION_LEVELS, COLOURS, DPI, NAMES  # noqa: E402
+from common import (COLLISION_LEVELS, COLOURS, DPI, NAMES, SENSITIVITY_COLOURS,  # noqa: E402
+                    meanings)
 
-BAR = "#8c8c8c"  # a grey: the bars mean "range of Σ fc", no level
+BAR, MODEL, PRIOR = (SENSITIVITY_COLOURS[k] for k in ("range", "model", "prior"))
+# What each figure's colours mean (common.meanings), for the report page.
+TORNADO_MEANINGS = meanings(sensitivity=("range", "model", "prior"))
+SWEEPS_MEANINGS = meanings(levels=COLLISION_LEVELS, sensitivity=("model",))
 
 
 def tornado(doc, out):
@@ -35,13 +40,13 @@ def tornado(doc, out):
         lo, hi = v["values"][0]["fc"]["total"], v["values"][-1]["fc"]["total"]
         ax.barh(i, hi - lo, left=lo, color=BAR, height=0.6, zorder=2)
         ax.text(max(lo, hi), i, f"  swing {v['swing']['total']:.3g}", va="center", fontsize=8)
-    ax.axvline(base, color="black", linewidth=1, zorder=3, label=f"model: {base:.4g}")
+    ax.axvline(base, color=MODEL, linewidth=1, zorder=3, label=f"model: {base:.4g}")
     prior = doc.get("prior")
     if prior:
         q = prior["fc"]["total"]
-        ax.axvspan(q["q05"], q["q95"], color="#bbbbbb", alpha=0.4, zorder=0,
+        ax.axvspan(q["q05"], q["q95"], color=PRIOR, alpha=0.3, zorder=0,
                    label=f"prior 90 %: [{q['q05']:.4g}, {q['q95']:.4g}]")
-        ax.axvline(q["median"], color="black", linestyle="--", linewidth=1, zorder=3,
+        ax.axvline(q["median"], color=PRIOR, linestyle="--", linewidth=1.5, zorder=3,
                    label=f"prior median: {q['median']:.4g}")
     ax.set_yticks(range(len(variations)), [v["vary"] for v in variations], fontsize=8)
     ax.invert_yaxis()
@@ -63,7 +68,7 @@ def sweeps(doc, out):
         ys = [[p["fc"][lv] for p in v["values"]] for lv in COLLISION_LEVELS]
         ax.stackplot(x, ys, colors=[COLOURS[lv] for lv in COLLISION_LEVELS],
                      labels=[NAMES[lv] for lv in COLLISION_LEVELS])
-        ax.axvline(v["model_value"], color="black", linewidth=1, linestyle=":")
+        ax.axvline(v["model_value"], color=MODEL, linewidth=1, linestyle=":")
         ax.set_title(v["vary"], fontsize=9)
         ax.set_xlabel(f"{v['parameter']} ({v['method']})", fontsize=8)
         ax.set_ylabel("Σ P(level)", fontsize=8)
@@ -75,16 +80,30 @@ def sweeps(doc, out):
     plt.close(fig)
 
 
+def plot(doc, out_dir):
+    """Draws both figures of a sensitivity.json document into out_dir; [(png, caption,
+    meanings)], empty when it has no --vary (a prior alone has no sweep to draw)."""
+    if not doc["variations"]:
+        return []
+    png_tornado = os.path.join(out_dir, "sensitivity_tornado.png")
+    png_sweeps = os.path.join(out_dir, "sensitivity_sweeps.png")
+    tornado(doc, png_tornado)
+    sweeps(doc, png_sweeps)
+    return [(png_tornado, "Tornado: Σ fc at each --vary's LO and HI, ranked by swing, about the "
+             "model's own Σ fc" + (" and the prior's median and 90 % interval"
+                                    if doc.get("prior") else ""), TORNADO_MEANINGS),
+            (png_sweeps, "Σ P(L0), Σ P(L1), Σ P(L2) against each varied parameter, the model's "
+             "value dotted", SWEEPS_MEANINGS)]
+
+
 def main(argv):
     if len(argv) != 2:
         sys.exit(__doc__)
     directory = argv[1]
     with open(os.path.join(directory, "sensitivity.json"), encoding="utf-8") as f:
         doc = json.load(f)
-    if not doc["variations"]:
+    if not plot(doc, directory):
         sys.exit("sensitivity.json has no --vary to draw")
-    tornado(doc, os.path.join(directory, "sensitivity_tornado.png"))
-    sweeps(doc, os.path.join(directory, "sensitivity_sweeps.png"))
 
 
 if __name__ == "__main__":

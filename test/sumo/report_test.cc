@@ -274,6 +274,59 @@ TEST(Report, CalibrationFiguresInChromium) {
             5);  // default and the four groups
 }
 
+TEST(Report, SensitivityFiguresInChromium) {
+  // A run re-scored under two one-at-a-time sweeps and a prior into its own directory: its
+  // report shows the tornado and the sweeps next to the run's bird's-eye views (responder
+  // grey), every colour declared and none clashing.
+  const fs::path dir = test::fresh_test_dir("fraccol_report");
+  if (const std::string why = missing_tools(dir); !why.empty()) GTEST_SKIP() << why;
+  const fs::path run = dir / "run";
+  ASSERT_EQ(fraccol("run --out " + run.string(), dir).code, 0);
+  std::ofstream(dir / "prior.yaml") << "draws: 20\nparameters:\n  l0_threshold: {uniform: [18, 22]}\n"
+                                       "  inattentive_share: {uniform: [0, 0.5]}\n";
+  const Result s = fraccol("sensitivity " + run.string() +
+                               " --vary hrt_scale=0.8:1.2:3 --vary l1_threshold=2:4:3 --prior " +
+                               (dir / "prior.yaml").string() + " --out " + run.string(),
+                           dir);
+  ASSERT_EQ(s.code, 0) << s.err;
+  ASSERT_EQ(fraccol("report " + run.string(), dir).code, 0);
+  const std::string page = slurp(run / "report.html");
+  EXPECT_NE(page.find("<h2>Sensitivity to the model</h2>"), std::string::npos);
+  EXPECT_NE(page.find("over 20 models drawn from"), std::string::npos);
+  EXPECT_TRUE(fs::exists(run / "report" / "sensitivity_tornado.png"));
+  EXPECT_TRUE(fs::exists(run / "report" / "sensitivity_sweeps.png"));
+  const std::string dom = chromium("--dump-dom --window-size=1280,2000", run / "report.html", dir);
+  test::expect_readable_figures(dom);
+  const auto colours = test::page_colours(dom);
+  const auto declared = [&](const std::string& meaning) {
+    return std::count_if(colours.begin(), colours.end(),
+                         [&](const auto& m) { return m.first == meaning; });
+  };
+  EXPECT_EQ(declared("Σ fc over a parameter's values"), 1);
+  EXPECT_EQ(declared("a prior's median and 90 % interval"), 1);
+  EXPECT_EQ(declared("the model's own value"), 2);  // the tornado's line, the sweeps' marks
+  EXPECT_GE(declared("responder"), 1);              // the bird's-eye views are on the page
+}
+
+TEST(Report, ASensitivityOutputAloneIsReported) {
+  // `fraccol sensitivity --scenes` writes a directory with nothing but its result.
+  const fs::path dir = test::fresh_test_dir("fraccol_report");
+  if (const std::string why = missing_tools(dir); !why.empty()) GTEST_SKIP() << why;
+  const fs::path examples = fs::path(FRACCOL_SOURCE_DIR) / "scenarios" / "examples";
+  const fs::path out = dir / "s";
+  ASSERT_EQ(fraccol("sensitivity --scenes " + (examples / "scenes.csv").string() + " --meta " +
+                        (examples / "meta.csv").string() + " --vary decel_scale=0.8:1.2:3 --out " +
+                        out.string(),
+                    dir)
+                .code,
+            0);
+  const Result r = fraccol("report " + out.string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string page = slurp(out / "report.html");
+  EXPECT_NE(page.find("<h2>Sensitivity to the model</h2>"), std::string::npos);
+  EXPECT_NE(page.find("varied one at a time"), std::string::npos);
+}
+
 TEST(ReportPageChecks, TheOldVerifyColoursClashWithTheLevelLegend) {
   // Before issue 17 the verify figure drew the no-reaction model red and ground truth green
   // under a legend where red is L0 and green no collision: the check must see that.

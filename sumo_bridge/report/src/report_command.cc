@@ -60,11 +60,13 @@ fs::path run_report(const ReportArgs& args) {
   const fs::path corpus = args.dir / "corpus.sqlite";
   const bool has_corpus = fs::is_regular_file(corpus);
   if (!has_corpus && !fs::is_regular_file(args.dir / "table.csv") &&
-      !fs::is_regular_file(args.dir / "calibration.json")) {
+      !fs::is_regular_file(args.dir / "calibration.json") &&
+      !fs::is_regular_file(args.dir / "sensitivity.json")) {
     throw risk::InputError(args.dir.string(), 0, "",
                            "nothing to report: DIR must be a run or sweep directory (with a "
                            "corpus.sqlite) or a `fraccol verify` output (with a table.csv) "
-                           "or a `fraccol calibrate` output (with a calibration.json)");
+                           "or a `fraccol calibrate` output (with a calibration.json) or a "
+                           "`fraccol sensitivity` output (with a sensitivity.json)");
   }
   if (args.top < 1) {
     throw risk::InputError("", 0, "--top", "must be at least 1, got " + std::to_string(args.top));
