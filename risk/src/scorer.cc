@@ -296,11 +296,11 @@ SeverityVariantScore under_severity(Windows& windows, const ResponderMotion& log
 
 }  // namespace
 
-ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel& model,
-                             const ScoreOptions& options, bool keep_rollouts) {
+std::vector<ConflictScore> score_responses(const ConflictCase& conflict,
+                                           const SeverityConfig& severity,
+                                           std::span<const ResponseModel* const> responses,
+                                           const ScoreOptions& options, bool keep_rollouts) {
   StageClock clock(options.timings);
-  const SeverityConfig& severity = model.severity;
-  const ResponseModel& response = model.response(conflict.responder.type, group_of(conflict.type));
   Windows windows(conflict, options, severity);
   // The motions need only the responder's logged progress, the same in every window.
   const RolloutSetup& progress = windows.first_setup();
@@ -308,60 +308,77 @@ ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel&
       make_motion(progress.logged, no_reaction(conflict.por)),
       make_motion(progress.logged, as_logged())};
   // With fixed timing the grid's motions are known before the baselines are scored, and one
-  // fast kernel serves both; Markkula timing needs the no-reaction collision first.
-  std::vector<ResponderMotion> motions;
-  if (!response.kinematic_grid) {
-    motions = grid_motions(progress, conflict, response.grid, false, -1, kInf);
-  }
+  // fast kernel serves both (and every response's); Markkula timing needs the no-reaction
+  // collision first.
+  std::vector<std::vector<ResponderMotion>> motions(responses.size());
   std::vector<ResponderMotion> reach = baselines;
-  reach.insert(reach.end(), motions.begin(), motions.end());
+  for (std::size_t r = 0; r < responses.size(); ++r) {
+    if (responses[r]->kinematic_grid) continue;
+    motions[r] = grid_motions(progress, conflict, responses[r]->grid, false, -1, kInf);
+    reach.insert(reach.end(), motions[r].begin(), motions[r].end());
+  }
   windows.build_kernel(reach);
   clock.lap(&ScoreTimings::setup);
   const std::vector<Windows::Hit> baseline_hits = windows.hits(baselines);
   clock.lap(&ScoreTimings::kernel);
-  ConflictScore score;
-  score.nrm = windows.outcome(baselines[0], baseline_hits[0]);
-  score.logged = windows.outcome(baselines[1], baseline_hits[1]);
-  windows.share_logged(score.logged);
+  ConflictScore common;
+  common.nrm = windows.outcome(baselines[0], baseline_hits[0]);
+  common.logged = windows.outcome(baselines[1], baseline_hits[1]);
+  windows.share_logged(common.logged);
   // The rollouts that have not reacted share that outcome, extended logs and all; but a
   // contact past the end of either log is not one the logs show, so it is no logged
   // collision (a SUMO run that ends as a conflict begins would otherwise log a crash that
   // only the extension made).
-  if (score.logged.collision &&
-      score.logged.t_contact > std::min(conflict.initiator.t_end(), conflict.responder.t_end())) {
-    score.logged = RolloutOutcome{};
+  if (common.logged.collision &&
+      common.logged.t_contact > std::min(conflict.initiator.t_end(), conflict.responder.t_end())) {
+    common.logged = RolloutOutcome{};
   }
-
   double t02 = -1;
-  if (response.kinematic_grid && score.nrm.collision) {
+  const bool any_kinematic = std::any_of(responses.begin(), responses.end(),
+                                         [](const ResponseModel* r) { return r->kinematic_grid; });
+  if (any_kinematic && common.nrm.collision) {
     t02 = markkula_t02(windows.window(baseline_hits[0].window).setup(), baselines[0],
-                       score.nrm.t_contact);
+                       common.nrm.t_contact);
   }
-  score.kinematic_timing = t02 >= 0;
-  const std::vector<Reaction>& grid =
-      score.kinematic_timing ? *response.kinematic_grid : response.grid;
   clock.lap(&ScoreTimings::severity);
-  if (response.kinematic_grid) {
-    motions =
-        grid_motions(progress, conflict, grid, score.kinematic_timing, t02, score.nrm.t_contact);
-  }
-  clock.lap(&ScoreTimings::setup);
-  const std::vector<Windows::Hit> hits = windows.hits(motions);
-  clock.lap(&ScoreTimings::kernel);
-  // Reduce in grid order: the result never depends on how the hits were computed.
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const RolloutOutcome outcome = windows.grid_outcome(motions[i], hits[i]);
-    add_outcome(score, grid[i].weight, outcome);
-    if (keep_rollouts) {
-      score.rollouts.push_back({grid[i], motions[i].t_react - conflict.por, outcome});
+
+  std::vector<ConflictScore> scores;
+  for (std::size_t r = 0; r < responses.size(); ++r) {
+    const ResponseModel& response = *responses[r];
+    ConflictScore score = common;
+    score.kinematic_timing = response.kinematic_grid && t02 >= 0;
+    const std::vector<Reaction>& grid =
+        score.kinematic_timing ? *response.kinematic_grid : response.grid;
+    if (response.kinematic_grid) {
+      motions[r] = grid_motions(progress, conflict, grid, score.kinematic_timing, t02,
+                                common.nrm.t_contact);
     }
+    clock.lap(&ScoreTimings::setup);
+    const std::vector<Windows::Hit> hits = windows.hits(motions[r]);
+    clock.lap(&ScoreTimings::kernel);
+    // Reduce in grid order: the result never depends on how the hits were computed.
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const RolloutOutcome outcome = windows.grid_outcome(motions[r][i], hits[i]);
+      add_outcome(score, grid[i].weight, outcome);
+      if (keep_rollouts) {
+        score.rollouts.push_back({grid[i], motions[r][i].t_react - conflict.por, outcome});
+      }
+    }
+    for (const SeverityConfig& other : options.also_severities) {
+      score.under_severities.push_back(
+          under_severity(windows, baselines[1], baseline_hits[1], grid, motions[r], hits, other));
+    }
+    clock.lap(&ScoreTimings::severity);
+    scores.push_back(std::move(score));
   }
-  for (const SeverityConfig& other : options.also_severities) {
-    score.under_severities.push_back(
-        under_severity(windows, baselines[1], baseline_hits[1], grid, motions, hits, other));
-  }
-  clock.lap(&ScoreTimings::severity);
-  return score;
+  return scores;
+}
+
+ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel& model,
+                             const ScoreOptions& options, bool keep_rollouts) {
+  const ResponseModel* response = &model.response(conflict.responder.type, group_of(conflict.type));
+  return std::move(
+      score_responses(conflict, model.severity, {&response, 1}, options, keep_rollouts).front());
 }
 
 }  // namespace fraccol::risk

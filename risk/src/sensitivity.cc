@@ -128,11 +128,31 @@ void SensitivitySweep::add(const ConflictCase& conflict, const ConflictScore& ba
   }
   ++conflicts_;
   base_.add(base);
-  for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, base);
+  // Every point of every variation of a grid parameter (which moves only the response
+  // grid), scored together: they share the conflict's windows, kernel intervals and
+  // baselines (score_responses). Others scored in full (--no-reweight) change the severity.
+  const ConflictGroup group = group_of(conflict.type);
+  std::vector<const ResponseModel*> responses;
+  for (std::size_t v = 0; v < results_.size(); ++v) {
+    if (!in_scope(v, conflict) || results_[v].rescoring != Rescoring::kKernel) continue;
+    for (const std::optional<BehaviourModel>& m : prepared_[v].models) {
+      if (m) responses.push_back(&m->response(conflict.responder.type, group));
+    }
+  }
+  const std::vector<ConflictScore> rescored =
+      responses.empty() ? std::vector<ConflictScore>()
+                        : score_responses(conflict, model_.severity, responses, options_.score);
+  auto next = rescored.begin();
+  for (std::size_t v = 0; v < results_.size(); ++v) add_to(v, conflict, base, next);
+}
+
+bool SensitivitySweep::in_scope(std::size_t v, const ConflictCase& conflict) const {
+  return results_[v].variation.scope.covers(conflict.responder.type, group_of(conflict.type));
 }
 
 void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
-                              const ConflictScore& base) {
+                              const ConflictScore& base,
+                              std::vector<ConflictScore>::const_iterator& rescored) {
   VariationResult& result = results_[v];
   const Prepared& prepared = prepared_[v];
   std::vector<SweepPoint*> points;
@@ -140,7 +160,7 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
   points.push_back(&result.below);
   points.push_back(&result.above);
   const ConflictGroup group = group_of(conflict.type);
-  if (!result.variation.scope.covers(conflict.responder.type, group)) {
+  if (!in_scope(v, conflict)) {
     for (SweepPoint* p : points) p->totals.add(base);
     return;
   }
@@ -157,7 +177,9 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
     if (p.model_value) {
       p.totals.add(base);
     } else if (result.method == Rescoring::kKernel) {
-      p.totals.add(score_conflict(conflict, *prepared.models[k], options_.score, false));
+      p.totals.add(result.rescoring == Rescoring::kKernel
+                       ? *rescored++  // prepared.models[k]'s, in the order add() listed them
+                       : score_conflict(conflict, *prepared.models[k], options_.score, false));
     } else if (result.method == Rescoring::kSeverity) {
       p.totals.add(base.under_severities[prepared.severity[k]]);
     } else if (is_threshold(result.variation.parameter)) {

@@ -107,6 +107,81 @@ void expect_same(const SweepTotals& a, const SweepTotals& b, const std::string& 
   EXPECT_EQ(a.injury_risk, b.injury_risk) << what;
 }
 
+TEST(ScoreResponses, EachEqualsScoringItsModelAlone) {
+  // One setup for several response grids (fixed and Markkula timing, grids reaching farther
+  // and shorter than the first) gives each grid's score_conflict, rollouts and all.
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  const BehaviourModel fixed = parse_behaviour_model(fixed_model(0.2), "fixed.yaml");
+  std::vector<BehaviourModel> models = {model, fixed};
+  for (const auto& [parameter, value] :
+       std::vector<std::pair<ModelParameter, double>>{{ModelParameter::kHrtScale, 1.6},
+                                                      {ModelParameter::kHrtShift, -0.2},
+                                                      {ModelParameter::kDecelScale, 0.5},
+                                                      {ModelParameter::kJerkScale, 2.0},
+                                                      {ModelParameter::kMarkkulaAlpha, 0.6}}) {
+    models.push_back(varied_model(model, parameter, value));
+    models.push_back(varied_model(fixed, parameter, value));
+  }
+  ScoreOptions options;
+  for (const ConflictCase& c : mixed_conflicts()) {
+    std::vector<const ResponseModel*> responses;
+    for (const BehaviourModel& m : models) {
+      responses.push_back(&m.response(c.responder.type, group_of(c.type)));
+    }
+    const std::vector<ConflictScore> together =
+        score_responses(c, model.severity, responses, options, true);
+    ASSERT_EQ(together.size(), models.size());
+    for (std::size_t r = 0; r < models.size(); ++r) {
+      const ConflictScore alone = score_conflict(c, models[r], options, true);
+      const ConflictScore& t = together[r];
+      const std::string what = c.scene_id + " model " + std::to_string(r);
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(t.pmf.p[i], alone.pmf.p[i]) << what;
+      EXPECT_EQ(t.p_unresolved, alone.p_unresolved) << what;
+      EXPECT_EQ(t.expected_injury_risk, alone.expected_injury_risk) << what;
+      EXPECT_EQ(t.kinematic_timing, alone.kinematic_timing) << what;
+      EXPECT_EQ(t.nrm.delta_v, alone.nrm.delta_v) << what;
+      EXPECT_EQ(t.logged.level, alone.logged.level) << what;
+      ASSERT_EQ(t.rollouts.size(), alone.rollouts.size()) << what;
+      for (std::size_t i = 0; i < t.rollouts.size(); ++i) {
+        EXPECT_EQ(t.rollouts[i].outcome.level, alone.rollouts[i].outcome.level) << what;
+        EXPECT_EQ(t.rollouts[i].outcome.delta_v, alone.rollouts[i].outcome.delta_v) << what;
+        EXPECT_EQ(t.rollouts[i].outcome.t_contact, alone.rollouts[i].outcome.t_contact) << what;
+      }
+    }
+  }
+}
+
+TEST(Sensitivity, KernelPointsScoredTogetherEqualEachModelScoredAlone) {
+  // Several kernel variations in one sweep (their points share each conflict's setup), one
+  // scoped: every point is the sum of score_conflict under its changed model, bit for bit.
+  const std::vector<ConflictCase> conflicts = mixed_conflicts();
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  const std::vector<std::string> texts = {"hrt_scale=0.8:1.2:3", "decel_scale=0.6:1.4:3",
+                                          "markkula_alpha=0.8:1.2:3",
+                                          "jerk_scale@passenger/crossing=0.5:1.5:3"};
+  std::vector<Variation> variations;
+  for (const std::string& t : texts) variations.push_back(vary(t));
+  SensitivitySweep sweep(model, variations, {});
+  for (const ConflictCase& c : conflicts) {
+    sweep.add(c, score_conflict(c, model, sweep.base_options(), true));
+  }
+  for (const VariationResult& r : sweep.results()) {
+    std::vector<const SweepPoint*> points;
+    for (const SweepPoint& p : r.points) points.push_back(&p);
+    points.push_back(&r.below);
+    points.push_back(&r.above);
+    for (const SweepPoint* p : points) {
+      const BehaviourModel changed = varied_model(model, r.variation.parameter, p->value);
+      SweepTotals alone;
+      for (const ConflictCase& c : conflicts) {
+        const bool covered = r.variation.scope.covers(c.responder.type, group_of(c.type));
+        alone.add(score_conflict(c, covered ? changed : model, {}));
+      }
+      expect_same(p->totals, alone, r.variation.text + " at " + std::to_string(p->value));
+    }
+  }
+}
+
 TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
   // fc(w) = (1 − w)·0.5 + w·1, P(L0) = w, P(L1) = (1 − w)·0.5.
   const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");

@@ -88,6 +88,18 @@ struct ConflictScore {
 ConflictScore score_conflict(const ConflictCase& conflict, const BehaviourModel& model,
                              const ScoreOptions& options, bool keep_rollouts = false);
 
+/// The conflict scored under each of several responder models with one crash-severity
+/// setting (`fraccol sensitivity`'s kernel parameters: HRT, jerk, deceleration, α change
+/// only the response grid), the rollout windows, the fast kernel's blocked intervals, the
+/// two baselines and the outcomes shared by rollouts built once for all of them. Score r
+/// equals score_conflict under a model with `severity` and responses[r] for this conflict,
+/// bit for bit (score_conflict is this with one response).
+std::vector<ConflictScore> score_responses(const ConflictCase& conflict,
+                                           const SeverityConfig& severity,
+                                           std::span<const ResponseModel* const> responses,
+                                           const ScoreOptions& options,
+                                           bool keep_rollouts = false);
+
 /// Markkula et al. 2016 brake onset: t_B = t_0.2 + α·(t_C − t_0.2), where t_0.2 is the
 /// first sample at which the looming τ⁻¹ = closing speed / gap of the no-reaction responder
 /// reaches 0.2 s⁻¹, and t_C its collision time. Returns t_0.2, or a negative value when

@@ -6,7 +6,8 @@
 // or re-levels the stored outcomes of the model's own rollouts; an impact change
 // (restitution, μ) re-runs only the severity stage, inside the model's own scoring of the
 // conflict (ScoreOptions::also_severities); any other runs the scoring again with the
-// changed model. A value equal to the model's (within 1e-12, relative) is the
+// changed model (all of a conflict's changed models at once, score_responses: one setup of
+// its windows and kernel). A value equal to the model's (within 1e-12, relative) is the
 // model's own score, so every sweep holds the plain score exactly there.
 #include <cstddef>
 #include <optional>
@@ -86,7 +87,11 @@ class SensitivitySweep {
 
  private:
   struct Prepared;  // per variation: the changed models, the carrier
-  void add_to(std::size_t v, const ConflictCase& conflict, const ConflictScore& base);
+  bool in_scope(std::size_t v, const ConflictCase& conflict) const;
+  /// Adds the conflict to variation v; its kernel points take their scores from `rescored`
+  /// (score_responses of every variation's changed models, in order), advancing it.
+  void add_to(std::size_t v, const ConflictCase& conflict, const ConflictScore& base,
+              std::vector<ConflictScore>::const_iterator& rescored);
 
   const BehaviourModel& model_;
   SensitivityOptions options_;
