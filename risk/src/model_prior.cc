@@ -199,6 +199,8 @@ PriorSweep::PriorSweep(const BehaviourModel& model, ModelPrior prior, const Scor
       [](const PriorEntry& e) { return e.parameter == ModelParameter::kInattentiveShare; });
   if (reweighted_ && share) carrier_ = inattentive_carrier(model);
   if (reweighted_) return;
+  grid_only_ = std::all_of(prior_.entries.begin(), prior_.entries.end(),
+                           [](const PriorEntry& e) { return is_grid(e.parameter); });
   for (const std::vector<double>& d : values_) {
     BehaviourModel m = model;
     for (std::size_t i = 0; i < prior_.entries.size(); ++i) {
@@ -217,6 +219,14 @@ void PriorSweep::add(const ConflictCase& conflict, const ConflictScore& base) {
   std::optional<ConflictScore> joined;
   if (carrier_) joined = all_share_rollouts(model_, carrier_, conflict, base, options_);
   const ConflictScore& carrier = joined ? *joined : base;
+  if (grid_only_) {  // every draw keeps the model's severity: one setup for all their grids
+    std::vector<const ResponseModel*> responses;
+    for (const BehaviourModel& m : models_) responses.push_back(&m.response(conflict.responder.type, group));
+    const std::vector<ConflictScore> scores =
+        score_responses(conflict, model_.severity, responses, options_);
+    for (std::size_t d = 0; d < scores.size(); ++d) sums_[d].add(scores[d].pmf);
+    return;
+  }
   for (std::size_t d = 0; d < values_.size(); ++d) {
     // The severity settings and share of the entries that cover this conflict, in file order.
     BehaviourModel severity_only;

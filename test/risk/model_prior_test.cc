@@ -176,6 +176,16 @@ TEST(ModelPrior, ARescoredDrawEqualsScoringItsModelInFull) {
       false);
 }
 
+TEST(ModelPrior, DrawsMovingOnlyTheGridsScoredTogetherEqualEachScoredInFull) {
+  // Every entry moves only the response grids: a conflict's draws share one setup
+  // (score_responses), each draw's sums still those of its model alone.
+  expect_each_draw_scored_in_full(
+      "draws: 8\nseed: 3\nparameters:\n  hrt_scale: {lognormal: [0, 0.3]}\n"
+      "  decel_scale: {uniform: [0.5, 1.3]}\n  markkula_alpha: {uniform: [0.7, 1.3]}\n"
+      "  inattentive_share: {uniform: [0, 0.4]}\n",
+      false);
+}
+
 TEST(ModelPrior, AScopedEntryChangesOnlyTheConflictsItCovers) {
   // l0_threshold@passenger/rear_end re-levels the rear-ends only; decel_scale@bicycle covers
   // no conflict here (every responder is a car).

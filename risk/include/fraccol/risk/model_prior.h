@@ -92,6 +92,9 @@ class PriorSweep {
   std::optional<BehaviourModel> carrier_;
   std::vector<LevelSums> sums_;
   bool reweighted_ = false;
+  /// Scored in full with the model's severity (every entry moves only the grids): a
+  /// conflict's draws scored together (score_responses).
+  bool grid_only_ = false;
 };
 
 }  // namespace fraccol::risk
