@@ -42,6 +42,9 @@ PriorEntry entry(const Reader& reader, const std::string& key, const Field& fiel
   if (const std::string why = parse_target(key, e.parameter, e.scope); !why.empty()) {
     reader.fail(field, why);
   }
+  if (e.parameter == ModelParameter::kHrtTilt) {
+    reader.fail(field, "hrt_tilt is not accepted in a prior (only by --vary)");
+  }
   static constexpr std::array<std::string_view, 4> kKeys = {"uniform", "normal", "lognormal",
                                                             "clip"};
   const auto keys = reader.entries(field, kKeys);

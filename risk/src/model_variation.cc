@@ -16,7 +16,7 @@ namespace {
 
 constexpr int kMaxValues = 1000;
 
-constexpr std::array<ParameterInfo, 12> kParameters = {{
+constexpr std::array<ParameterInfo, 13> kParameters = {{
     {ModelParameter::kHrtScale, "hrt_scale", "every fixed-timing reaction time (hrt) x s, s > 0",
      Rescoring::kKernel},
     {ModelParameter::kHrtShift, "hrt_shift",
@@ -41,7 +41,13 @@ constexpr std::array<ParameterInfo, 12> kParameters = {{
     {ModelParameter::kVruL1Threshold, "vru_l1_threshold",
      "vru_l1_mph: contact speed at or above it is L1 (pedestrians, cyclists)",
      Rescoring::kReweight},
+    {ModelParameter::kHrtTilt, "hrt_tilt",
+     "the fixed-timing HRT PMF's weights x exp(t * hrt), renormalised; t in [-10, 10] per "
+     "second, > 0 slower (points stay)",
+     Rescoring::kReweight},
 }};
+
+constexpr double kMaxTilt = 10;  // [1/s]: exp(10·HRT) stays finite for any plausible HRT
 
 [[noreturn]] void fail(const std::string& field, std::string_view text, const std::string& why) {
   throw InputError("", 0, field, "'" + std::string(text) + "': " + why);
@@ -105,6 +111,9 @@ std::string outside_range(ModelParameter p, double v) {
       break;
     case ModelParameter::kMu:
       if (v < 0) return "must be >= 0";
+      break;
+    case ModelParameter::kHrtTilt:
+      if (std::abs(v) > kMaxTilt) return "must lie in [-10, 10] per second";
       break;
     case ModelParameter::kL0Threshold:
     case ModelParameter::kL1Threshold:
@@ -270,6 +279,7 @@ double model_value(const BehaviourModel& model, const Variation& variation,
   const SeverityThresholds& t = model.severity.thresholds;
   switch (variation.parameter) {
     case ModelParameter::kHrtShift:
+    case ModelParameter::kHrtTilt:
       return 0;
     case ModelParameter::kInattentiveShare:
       return model.inattentive.weight;
@@ -386,6 +396,15 @@ BehaviourModel varied_model(const BehaviourModel& model, ModelParameter paramete
       });
       if (!scope.responder && !scope.group) out.inattentive.weight = value;
       break;
+    case ModelParameter::kHrtTilt:
+      for_each_grid(out, scope, [&](std::vector<Reaction>& grid, bool kinematic) {
+        if (kinematic) return;
+        std::vector<const Reaction*> points;
+        for (const Reaction& r : grid) points.push_back(&r);
+        const std::vector<double> weights = tilted_weights(points, value);
+        for (std::size_t i = 0; i < grid.size(); ++i) grid[i].weight = weights[i];
+      });
+      break;
     case ModelParameter::kRestitution:
       severity.restitution = value;
       break;
@@ -428,6 +447,18 @@ std::vector<double> mixture_weights(const BehaviourModel& model, const std::vect
   std::vector<double> weights;
   weights.reserve(mixed.size());
   for (const Reaction& r : mixed) weights.push_back(r.weight);
+  return weights;
+}
+
+std::vector<double> tilted_weights(std::span<const Reaction* const> grid, double theta) {
+  std::vector<double> weights;
+  weights.reserve(grid.size());
+  double sum = 0;
+  for (const Reaction* r : grid) {
+    weights.push_back(r->weight * std::exp(theta * r->timing));
+    sum += weights.back();
+  }
+  for (double& w : weights) w /= sum;
   return weights;
 }
 

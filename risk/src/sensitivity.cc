@@ -184,6 +184,16 @@ void SensitivitySweep::add_to(std::size_t v, const ConflictCase& conflict,
       p.totals.add(base.under_severities[prepared.severity[k]]);
     } else if (is_threshold(result.variation.parameter)) {
       p.totals.add(reweighted_score(base, nullptr, &prepared.thresholds[k], vru));
+    } else if (result.variation.parameter == ModelParameter::kHrtTilt) {
+      // The tilt moves only fixed-timing grids: a Markkula-timed score stays the model's.
+      if (base.kinematic_timing) {
+        p.totals.add(base);
+        continue;
+      }
+      std::vector<const Reaction*> grid;
+      for (const ScoredRollout& r : base.rollouts) grid.push_back(&r.reaction);
+      const std::vector<double> weights = tilted_weights(grid, p.value);
+      p.totals.add(reweighted_score(base, &weights, nullptr, vru));
     } else {
       const ResponseModel& response = model_.response(conflict.responder.type, group);
       const std::vector<Reaction>& grid =

@@ -95,7 +95,7 @@ class SensitivityCli : public ::testing::Test {
 const std::string kVaries =
     " --vary hrt_scale=0.8:1.2:5 --vary decel_scale=0.9:1.1:3 --vary inattentive_share=0:0.2:3"
     " --vary l0_threshold=15:25:3 --vary vru_l1_threshold=4:6:3 --vary restitution=0:0.2:3"
-    " --vary 'jerk_scale@passenger/rear_end=0.5:1.5:3'";
+    " --vary 'jerk_scale@passenger/rear_end=0.5:1.5:3' --vary hrt_tilt=-1:1:3";
 
 // Every variation's point at the model's value holds `fc`, and so does the top level.
 void expect_model_points(const json& doc, const json& fc) {
@@ -119,12 +119,12 @@ TEST_F(SensitivityCli, TheModelsValuesReproduceFraccolScoreOnScenes) {
   const json doc = out_json("s");
   EXPECT_EQ(doc["conflicts"], score["scenes"]);
   expect_model_points(doc, score["fc"]);
-  EXPECT_EQ(doc["variations"].size(), 7u);
-  EXPECT_EQ(doc["tornado"].size(), 7u);
+  EXPECT_EQ(doc["variations"].size(), 8u);
+  EXPECT_EQ(doc["tornado"].size(), 8u);
   // The CSV: a header and one row per value.
   const std::string csv = slurp(dir_ / "s" / "sensitivity.csv");
   EXPECT_EQ(csv.rfind("vary,parameter,scope,value,model_value,method,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 + 3 * 6);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 + 3 * 7);
   EXPECT_NE(csv.find("\njerk_scale@passenger/rear_end=0.5:1.5:3,jerk_scale,passenger/rear_end,"),
             std::string::npos);
 }
@@ -157,7 +157,8 @@ TEST_F(SensitivityCli, NoReweightGivesTheSameNumbers) {
     va.erase("method");
     vb.erase("method");
   }
-  EXPECT_EQ(reweighted, 4);  // inattentive_share, l0_threshold, vru_l1_threshold, restitution
+  // inattentive_share, l0_threshold, vru_l1_threshold, restitution, hrt_tilt
+  EXPECT_EQ(reweighted, 5);
   EXPECT_EQ(a, b);
 }
 
@@ -193,6 +194,7 @@ TEST_F(SensitivityCli, AValueTheModelCannotTakeIsRefused) {
   expect_bad_vary("hrt_shift=-2:0:3", "makes the model's smallest HRT");
   expect_bad_vary("l1_threshold=4:25:3", "must stay below the model's vehicle_l0_mph 20");
   expect_bad_vary("restitution=0:1.5:3", "must lie in [0, 1]");
+  expect_bad_vary("hrt_tilt=-1:12:3", "must lie in [-10, 10] per second");
 }
 
 TEST_F(SensitivityCli, APriorGivesTheDrawnModelsMedianAndIntervalReproducibly) {

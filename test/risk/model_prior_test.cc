@@ -57,6 +57,11 @@ TEST(ModelPrior, AnUnknownParameterNamesItsLineAndKey) {
              "did you mean 'hrt_scale'?");
 }
 
+TEST(ModelPrior, TheHrtTiltIsForVaryOnly) {
+  expect_bad("draws: 5\nparameters:\n  hrt_tilt: {uniform: [-1, 1]}\n", 3, "parameters.hrt_tilt",
+             "hrt_tilt is not accepted in a prior (only by --vary)");
+}
+
 TEST(ModelPrior, ANonPositiveSigmaIsNotProper) {
   expect_bad(
       "draws: 5\nparameters:\n  decel_scale:\n    normal: [1.0, 0.0]\n    clip: [0.5, 1.5]\n", 4,

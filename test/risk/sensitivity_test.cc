@@ -207,6 +207,29 @@ TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
   EXPECT_NEAR(swing(r[0], 3), 0.5, 1e-12);
 }
 
+TEST(Sensitivity, HrtTiltOnAHandWorkedRearEnd) {
+  // HRT 0.5 s (no collision) and 2.0 s (L1), 1/2 each. Tilted by θ: P(2.0) =
+  // e^{2θ} / (e^{0.5θ} + e^{2θ}) = 1 / (1 + e^{-1.5θ}); θ = 1: 0.817574476193644,
+  // θ = −1: 0.182425523806356; θ = 0 the model's 0.5. Elasticity undefined at θ0 = 0; the
+  // slope is the central difference over ±0.05: (P(0.05) − P(−0.05)) / 0.1 = 0.374824… (the
+  // derivative at 0 is 1.5/4 = 0.375).
+  const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");
+  std::vector<VariationResult> r;
+  const SweepTotals base = sweep_one(model, {worked_rear_end()}, "hrt_tilt=-1:1:3", &r);
+  ASSERT_EQ(r[0].points.size(), 3u);
+  EXPECT_EQ(r[0].method, Rescoring::kReweight);
+  EXPECT_NEAR(r[0].points[0].totals.fc[Level::kL1], 0.182425523806356, 1e-12);
+  EXPECT_TRUE(r[0].points[1].model_value);
+  EXPECT_EQ(r[0].points[1].totals.fc[Level::kL1], 0.5);
+  EXPECT_NEAR(r[0].points[2].totals.fc[Level::kL1], 0.817574476193644, 1e-12);
+  EXPECT_EQ(r[0].points[2].totals.fc[Level::kL0], 0.0);
+  const Elasticity e = elasticity(r[0], base, 3);
+  ASSERT_TRUE(e.slope);
+  EXPECT_TRUE(e.central);
+  EXPECT_NEAR(*e.slope, 0.3748243176, 1e-9);
+  EXPECT_FALSE(e.elasticity);  // θ0 = 0
+}
+
 TEST(Sensitivity, ElasticityIsTheCentralDifferenceAtTheModelsShare) {
   // Model share 0.2: F = 0.5 + 0.5·w = 0.6, dF/dw = 0.5, elasticity 0.5·0.2/0.6 = 1/6.
   std::string yaml = kWorkedModel;
@@ -253,7 +276,9 @@ TEST(Sensitivity, ReweightingEqualsFullRescoringForEveryWeightOnlyChange) {
                                           "l0_threshold@*/rear_end=10:25:4",
                                           "restitution=0:1:5",
                                           "mu=0:2:5",
-                                          "mu@pedestrian=0.1:1:3"};
+                                          "mu@pedestrian=0.1:1:3",
+                                          "hrt_tilt=-2:2:5",
+                                          "hrt_tilt@passenger/crossing=0.5:3:3"};
   for (double share : {0.0, 0.3, 1.0}) {
     const BehaviourModel model = parse_behaviour_model(fixed_model(share), "fixed.yaml");
     for (const std::string& text : texts) {
@@ -329,7 +354,8 @@ TEST(Sensitivity, EverySweepHoldsThePlainScoreAtTheModelsValues) {
                                           "l1_threshold=3:9:7",
                                           "vru_l0_threshold=10:20:3",
                                           "vru_l1_threshold=2:8:7",
-                                          "hrt_scale@passenger/crossing=0.1:1.9:19"};
+                                          "hrt_scale@passenger/crossing=0.1:1.9:19",
+                                          "hrt_tilt=-1:1:5"};
   for (const std::string& text : texts) {
     std::vector<VariationResult> r;
     const SweepTotals base = sweep_one(model, conflicts, text, &r);
@@ -370,9 +396,38 @@ std::vector<double> sums(const VariationResult& r, std::size_t which) {
   return out;
 }
 
+TEST(Sensitivity, TheTiltLeavesMarkkulaTimedConflictsAndEqualsFullRescoring) {
+  // The default model times rear-ends by Markkula's α: the tilt reweights only the conflicts
+  // scored on a fixed-timing grid, on both paths alike.
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  std::vector<ConflictCase> conflicts = rear_end_set();
+  for (const ConflictCase& c : mixed_conflicts()) conflicts.push_back(c);
+  std::vector<VariationResult> reweighted, full;
+  sweep_one(model, conflicts, "hrt_tilt=-2:2:5", &reweighted, true);
+  sweep_one(model, conflicts, "hrt_tilt=-2:2:5", &full, false);
+  for (std::size_t i = 0; i < full[0].points.size(); ++i) {
+    expect_same(reweighted[0].points[i].totals, full[0].points[i].totals,
+                "hrt_tilt point " + std::to_string(i));
+  }
+  EXPECT_GT(swing(reweighted[0], 3), 0);  // the crossings move
+  std::vector<ConflictCase> timed;  // the rear-ends whose looming reaches 0.2/s
+  for (const ConflictCase& c : rear_end_set()) {
+    if (score_conflict(c, model, {}).kinematic_timing) timed.push_back(c);
+  }
+  ASSERT_GE(timed.size(), 5u);
+  std::vector<VariationResult> markkula;
+  sweep_one(model, timed, "hrt_tilt=-2:2:5", &markkula);
+  EXPECT_EQ(markkula[0].conflicts_in_scope, timed.size());
+  EXPECT_EQ(swing(markkula[0], 3), 0);
+  EXPECT_EQ(swing(markkula[0], 0), 0);
+}
+
 TEST(Sensitivity, ASlowerReactionNeverLowersTheRearEndSum) {
   const BehaviourModel model = parse_behaviour_model(fixed_model(0.0), "fixed.yaml");
-  for (const std::string text : {"hrt_scale=0.25:2.5:10", "hrt_shift=-0.3:1.5:10"}) {
+  // hrt_tilt moves weight to the slower of the same reaction times (a likelihood-ratio
+  // shift of the HRT marginal), so it is monotone too.
+  for (const std::string text :
+       {"hrt_scale=0.25:2.5:10", "hrt_shift=-0.3:1.5:10", "hrt_tilt=-3:3:10"}) {
     std::vector<VariationResult> r;
     sweep_one(model, rear_end_set(), text, &r);
     const std::vector<double> fc = sums(r[0], 3);

@@ -29,6 +29,7 @@ enum class ModelParameter {
   kL1Threshold,       ///< vehicle_l1_mph
   kVruL0Threshold,    ///< vru_l0_mph
   kVruL1Threshold,    ///< vru_l1_mph
+  kHrtTilt,           ///< the fixed-timing HRT PMF tilted by exp(θ·hrt) [1/s]
 };
 
 /// What a changed value costs: the stored outcomes of the model's rollouts reweighted or
@@ -120,5 +121,13 @@ std::optional<BehaviourModel> inattentive_carrier(const BehaviourModel& model);
 /// order, as varied_model(model, share, w) gives to the points it has.
 std::vector<double> mixture_weights(const BehaviourModel& model, const std::vector<Reaction>& grid,
                                     double w);
+
+/// A grid's weights with its HRT PMF tilted (`hrt_tilt` θ [1/s]): each point's weight
+/// × exp(θ·timing), divided by their sum over the grid (in grid order), so that the grid
+/// still sums to one and, the grid being a product of its marginals, only the HRT marginal
+/// changes (the inattentive blocks keep their shares). varied_model gives a fixed-timing
+/// grid exactly these weights; `grid` is the reactions in grid order (a score's rollouts'
+/// reactions will do).
+std::vector<double> tilted_weights(std::span<const Reaction* const> grid, double theta);
 
 }  // namespace fraccol::risk
