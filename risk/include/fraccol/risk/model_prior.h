@@ -7,7 +7,7 @@
 //
 //   draws: 200          K, 1 … 100000
 //   seed: 1             optional (1)
-//   parameters:         PARAM[@TYPE[/GROUP]] as --vary names them, each one of
+//   parameters:         PARAM[@TYPE[/GROUP]] as --vary names them (not hrt_tilt), each one of
 //     hrt_scale: {lognormal: [0, 0.1]}                 mu, sigma of ln x (sigma > 0)
 //     decel_scale: {normal: [1, 0.1], clip: [0.6, 1.4]} mean, sd (> 0); clip optional
 //     inattentive_share: {uniform: [0, 0.3]}            lo < hi
