@@ -57,6 +57,11 @@ TEST(ModelPrior, AnUnknownParameterNamesItsLineAndKey) {
              "did you mean 'hrt_scale'?");
 }
 
+TEST(ModelPrior, TheHrtTiltIsForVaryOnly) {
+  expect_bad("draws: 5\nparameters:\n  hrt_tilt: {uniform: [-1, 1]}\n", 3, "parameters.hrt_tilt",
+             "hrt_tilt is not accepted in a prior (only by --vary)");
+}
+
 TEST(ModelPrior, ANonPositiveSigmaIsNotProper) {
   expect_bad(
       "draws: 5\nparameters:\n  decel_scale:\n    normal: [1.0, 0.0]\n    clip: [0.5, 1.5]\n", 4,
@@ -173,6 +178,16 @@ TEST(ModelPrior, ARescoredDrawEqualsScoringItsModelInFull) {
   expect_each_draw_scored_in_full(
       "draws: 4\nparameters:\n  hrt_scale: {lognormal: [0, 0.2]}\n"
       "  restitution: {uniform: [0, 0.3]}\n  l0_threshold: {uniform: [15, 25]}\n",
+      false);
+}
+
+TEST(ModelPrior, DrawsMovingOnlyTheGridsScoredTogetherEqualEachScoredInFull) {
+  // Every entry moves only the response grids: a conflict's draws share one setup
+  // (score_responses), each draw's sums still those of its model alone.
+  expect_each_draw_scored_in_full(
+      "draws: 8\nseed: 3\nparameters:\n  hrt_scale: {lognormal: [0, 0.3]}\n"
+      "  decel_scale: {uniform: [0.5, 1.3]}\n  markkula_alpha: {uniform: [0.7, 1.3]}\n"
+      "  inattentive_share: {uniform: [0, 0.4]}\n",
       false);
 }
 

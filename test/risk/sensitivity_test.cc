@@ -107,6 +107,81 @@ void expect_same(const SweepTotals& a, const SweepTotals& b, const std::string& 
   EXPECT_EQ(a.injury_risk, b.injury_risk) << what;
 }
 
+TEST(ScoreResponses, EachEqualsScoringItsModelAlone) {
+  // One setup for several response grids (fixed and Markkula timing, grids reaching farther
+  // and shorter than the first) gives each grid's score_conflict, rollouts and all.
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  const BehaviourModel fixed = parse_behaviour_model(fixed_model(0.2), "fixed.yaml");
+  std::vector<BehaviourModel> models = {model, fixed};
+  for (const auto& [parameter, value] :
+       std::vector<std::pair<ModelParameter, double>>{{ModelParameter::kHrtScale, 1.6},
+                                                      {ModelParameter::kHrtShift, -0.2},
+                                                      {ModelParameter::kDecelScale, 0.5},
+                                                      {ModelParameter::kJerkScale, 2.0},
+                                                      {ModelParameter::kMarkkulaAlpha, 0.6}}) {
+    models.push_back(varied_model(model, parameter, value));
+    models.push_back(varied_model(fixed, parameter, value));
+  }
+  ScoreOptions options;
+  for (const ConflictCase& c : mixed_conflicts()) {
+    std::vector<const ResponseModel*> responses;
+    for (const BehaviourModel& m : models) {
+      responses.push_back(&m.response(c.responder.type, group_of(c.type)));
+    }
+    const std::vector<ConflictScore> together =
+        score_responses(c, model.severity, responses, options, true);
+    ASSERT_EQ(together.size(), models.size());
+    for (std::size_t r = 0; r < models.size(); ++r) {
+      const ConflictScore alone = score_conflict(c, models[r], options, true);
+      const ConflictScore& t = together[r];
+      const std::string what = c.scene_id + " model " + std::to_string(r);
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(t.pmf.p[i], alone.pmf.p[i]) << what;
+      EXPECT_EQ(t.p_unresolved, alone.p_unresolved) << what;
+      EXPECT_EQ(t.expected_injury_risk, alone.expected_injury_risk) << what;
+      EXPECT_EQ(t.kinematic_timing, alone.kinematic_timing) << what;
+      EXPECT_EQ(t.nrm.delta_v, alone.nrm.delta_v) << what;
+      EXPECT_EQ(t.logged.level, alone.logged.level) << what;
+      ASSERT_EQ(t.rollouts.size(), alone.rollouts.size()) << what;
+      for (std::size_t i = 0; i < t.rollouts.size(); ++i) {
+        EXPECT_EQ(t.rollouts[i].outcome.level, alone.rollouts[i].outcome.level) << what;
+        EXPECT_EQ(t.rollouts[i].outcome.delta_v, alone.rollouts[i].outcome.delta_v) << what;
+        EXPECT_EQ(t.rollouts[i].outcome.t_contact, alone.rollouts[i].outcome.t_contact) << what;
+      }
+    }
+  }
+}
+
+TEST(Sensitivity, KernelPointsScoredTogetherEqualEachModelScoredAlone) {
+  // Several kernel variations in one sweep (their points share each conflict's setup), one
+  // scoped: every point is the sum of score_conflict under its changed model, bit for bit.
+  const std::vector<ConflictCase> conflicts = mixed_conflicts();
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  const std::vector<std::string> texts = {"hrt_scale=0.8:1.2:3", "decel_scale=0.6:1.4:3",
+                                          "markkula_alpha=0.8:1.2:3",
+                                          "jerk_scale@passenger/crossing=0.5:1.5:3"};
+  std::vector<Variation> variations;
+  for (const std::string& t : texts) variations.push_back(vary(t));
+  SensitivitySweep sweep(model, variations, {});
+  for (const ConflictCase& c : conflicts) {
+    sweep.add(c, score_conflict(c, model, sweep.base_options(), true));
+  }
+  for (const VariationResult& r : sweep.results()) {
+    std::vector<const SweepPoint*> points;
+    for (const SweepPoint& p : r.points) points.push_back(&p);
+    points.push_back(&r.below);
+    points.push_back(&r.above);
+    for (const SweepPoint* p : points) {
+      const BehaviourModel changed = varied_model(model, r.variation.parameter, p->value);
+      SweepTotals alone;
+      for (const ConflictCase& c : conflicts) {
+        const bool covered = r.variation.scope.covers(c.responder.type, group_of(c.type));
+        alone.add(score_conflict(c, covered ? changed : model, {}));
+      }
+      expect_same(p->totals, alone, r.variation.text + " at " + std::to_string(p->value));
+    }
+  }
+}
+
 TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
   // fc(w) = (1 − w)·0.5 + w·1, P(L0) = w, P(L1) = (1 − w)·0.5.
   const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");
@@ -130,6 +205,29 @@ TEST(Sensitivity, InattentiveShareOnAHandWorkedRearEnd) {
   EXPECT_FALSE(e.central);
   EXPECT_FALSE(e.elasticity);
   EXPECT_NEAR(swing(r[0], 3), 0.5, 1e-12);
+}
+
+TEST(Sensitivity, HrtTiltOnAHandWorkedRearEnd) {
+  // HRT 0.5 s (no collision) and 2.0 s (L1), 1/2 each. Tilted by θ: P(2.0) =
+  // e^{2θ} / (e^{0.5θ} + e^{2θ}) = 1 / (1 + e^{-1.5θ}); θ = 1: 0.817574476193644,
+  // θ = −1: 0.182425523806356; θ = 0 the model's 0.5. Elasticity undefined at θ0 = 0; the
+  // slope is the central difference over ±0.05: (P(0.05) − P(−0.05)) / 0.1 = 0.374824… (the
+  // derivative at 0 is 1.5/4 = 0.375).
+  const BehaviourModel model = parse_behaviour_model(kWorkedModel, "worked.yaml");
+  std::vector<VariationResult> r;
+  const SweepTotals base = sweep_one(model, {worked_rear_end()}, "hrt_tilt=-1:1:3", &r);
+  ASSERT_EQ(r[0].points.size(), 3u);
+  EXPECT_EQ(r[0].method, Rescoring::kReweight);
+  EXPECT_NEAR(r[0].points[0].totals.fc[Level::kL1], 0.182425523806356, 1e-12);
+  EXPECT_TRUE(r[0].points[1].model_value);
+  EXPECT_EQ(r[0].points[1].totals.fc[Level::kL1], 0.5);
+  EXPECT_NEAR(r[0].points[2].totals.fc[Level::kL1], 0.817574476193644, 1e-12);
+  EXPECT_EQ(r[0].points[2].totals.fc[Level::kL0], 0.0);
+  const Elasticity e = elasticity(r[0], base, 3);
+  ASSERT_TRUE(e.slope);
+  EXPECT_TRUE(e.central);
+  EXPECT_NEAR(*e.slope, 0.3748243176, 1e-9);
+  EXPECT_FALSE(e.elasticity);  // θ0 = 0
 }
 
 TEST(Sensitivity, ElasticityIsTheCentralDifferenceAtTheModelsShare) {
@@ -178,7 +276,9 @@ TEST(Sensitivity, ReweightingEqualsFullRescoringForEveryWeightOnlyChange) {
                                           "l0_threshold@*/rear_end=10:25:4",
                                           "restitution=0:1:5",
                                           "mu=0:2:5",
-                                          "mu@pedestrian=0.1:1:3"};
+                                          "mu@pedestrian=0.1:1:3",
+                                          "hrt_tilt=-2:2:5",
+                                          "hrt_tilt@passenger/crossing=0.5:3:3"};
   for (double share : {0.0, 0.3, 1.0}) {
     const BehaviourModel model = parse_behaviour_model(fixed_model(share), "fixed.yaml");
     for (const std::string& text : texts) {
@@ -254,7 +354,8 @@ TEST(Sensitivity, EverySweepHoldsThePlainScoreAtTheModelsValues) {
                                           "l1_threshold=3:9:7",
                                           "vru_l0_threshold=10:20:3",
                                           "vru_l1_threshold=2:8:7",
-                                          "hrt_scale@passenger/crossing=0.1:1.9:19"};
+                                          "hrt_scale@passenger/crossing=0.1:1.9:19",
+                                          "hrt_tilt=-1:1:5"};
   for (const std::string& text : texts) {
     std::vector<VariationResult> r;
     const SweepTotals base = sweep_one(model, conflicts, text, &r);
@@ -295,9 +396,38 @@ std::vector<double> sums(const VariationResult& r, std::size_t which) {
   return out;
 }
 
+TEST(Sensitivity, TheTiltLeavesMarkkulaTimedConflictsAndEqualsFullRescoring) {
+  // The default model times rear-ends by Markkula's α: the tilt reweights only the conflicts
+  // scored on a fixed-timing grid, on both paths alike.
+  const BehaviourModel model = parse_behaviour_model(default_model_yaml(), "<default model>");
+  std::vector<ConflictCase> conflicts = rear_end_set();
+  for (const ConflictCase& c : mixed_conflicts()) conflicts.push_back(c);
+  std::vector<VariationResult> reweighted, full;
+  sweep_one(model, conflicts, "hrt_tilt=-2:2:5", &reweighted, true);
+  sweep_one(model, conflicts, "hrt_tilt=-2:2:5", &full, false);
+  for (std::size_t i = 0; i < full[0].points.size(); ++i) {
+    expect_same(reweighted[0].points[i].totals, full[0].points[i].totals,
+                "hrt_tilt point " + std::to_string(i));
+  }
+  EXPECT_GT(swing(reweighted[0], 3), 0);  // the crossings move
+  std::vector<ConflictCase> timed;  // the rear-ends whose looming reaches 0.2/s
+  for (const ConflictCase& c : rear_end_set()) {
+    if (score_conflict(c, model, {}).kinematic_timing) timed.push_back(c);
+  }
+  ASSERT_GE(timed.size(), 5u);
+  std::vector<VariationResult> markkula;
+  sweep_one(model, timed, "hrt_tilt=-2:2:5", &markkula);
+  EXPECT_EQ(markkula[0].conflicts_in_scope, timed.size());
+  EXPECT_EQ(swing(markkula[0], 3), 0);
+  EXPECT_EQ(swing(markkula[0], 0), 0);
+}
+
 TEST(Sensitivity, ASlowerReactionNeverLowersTheRearEndSum) {
   const BehaviourModel model = parse_behaviour_model(fixed_model(0.0), "fixed.yaml");
-  for (const std::string text : {"hrt_scale=0.25:2.5:10", "hrt_shift=-0.3:1.5:10"}) {
+  // hrt_tilt moves weight to the slower of the same reaction times (a likelihood-ratio
+  // shift of the HRT marginal), so it is monotone too.
+  for (const std::string text :
+       {"hrt_scale=0.25:2.5:10", "hrt_shift=-0.3:1.5:10", "hrt_tilt=-3:3:10"}) {
     std::vector<VariationResult> r;
     sweep_one(model, rear_end_set(), text, &r);
     const std::vector<double> fc = sums(r[0], 3);
