@@ -167,13 +167,20 @@ def table_section(directory):
     return "<h2>Aggregate table</h2>" + "".join(parts) if parts else ""
 
 
+def json_in(directory, name):
+    """The JSON document DIRECTORY/NAME, or None when the directory has no such file."""
+    path = os.path.join(directory, name)
+    if not os.path.isfile(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
 def calibration_section(directory, out_dir):
     """A `fraccol calibrate` report: its counts by reason and one figure per fitted key."""
-    path = os.path.join(directory, "calibration.json")
-    if not os.path.isfile(path):
+    report = json_in(directory, "calibration.json")
+    if report is None:
         return ""
-    with open(path, encoding="utf-8") as f:
-        report = json.load(f)
     counts = report["counts"]
     reasons = ", ".join(f"{html.escape(k)} {v}" for k, v in counts["onset"].items())
     profile = ", ".join(f"{html.escape(k)} {v}" for k, v in counts["profile"].items())
@@ -186,11 +193,9 @@ def calibration_section(directory, out_dir):
 def sensitivity_section(directory, out_dir):
     """A `fraccol sensitivity` result (sensitivity.json): the model's sums, a prior's
     interval, the tornado and Σ P(level) against each varied parameter."""
-    path = os.path.join(directory, "sensitivity.json")
-    if not os.path.isfile(path):
+    doc = json_in(directory, "sensitivity.json")
+    if doc is None:
         return ""
-    with open(path, encoding="utf-8") as f:
-        doc = json.load(f)
     fc = doc["fc"]
     text = (f"<p>{common.count(doc['conflicts'], 'conflict')}; under the model Σ fc "
             f"{fc['total']:.4g} (L0 {fc['L0']:.4g}, L1 {fc['L1']:.4g}, L2 {fc['L2']:.4g}); "
