@@ -284,7 +284,6 @@ class Run {
     if (slot->a.samples.size() < 2 || slot->b.samples.size() < 2) return;  // too short
     slot->handle_a = e.a;
     slot->handle_b = e.b;
-
     slot->window_end = t1;
     slot->t_last = e.t_last;
     ConflictRecord& r = slot->record;
