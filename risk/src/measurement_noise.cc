@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -18,6 +19,7 @@ constexpr double kEqualSteps = 1e-6;  // relative: steps this close count as equ
 constexpr double kKernelReach = 3.0;  // the Gaussian kernel is cut at ±3h
 constexpr double kStraightStep = 0.005;  // [rad] a step turning by less is straight
 constexpr std::size_t kMinSteps = 10;     // straight steps needed to judge a log
+constexpr double kMovingStep = 0.2;       // [m] a step this long has a direction to compare
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
@@ -165,6 +167,51 @@ double smoothing_width(double sigma, double step, double rate_noise) {
     if (sigma * std::sqrt(sum) / step <= rate_noise) return h;
   }
   return kMaxSmoothingWidth;
+}
+
+std::optional<double> heading_disagreement(const Trajectory& x, double threshold) {
+  const std::vector<AgentState>& s = x.samples;
+  // Each step at least `moving` long, with the direction the log says it travels: along
+  // its mean heading, backwards when reversing (one sine and cosine while that repeats).
+  const auto steps = [&](double moving, auto visit) {
+    std::size_t n = 0;
+    double h = std::numeric_limits<double>::quiet_NaN();
+    Vec2 u = Vec2::Zero();
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+      const Vec2 d(s[i + 1].x - s[i].x, s[i + 1].y - s[i].y);
+      if (d.squaredNorm() < moving * moving) continue;
+      const double turn = s[i + 1].heading - s[i].heading;
+      const double heading = s[i].heading + (turn == 0 ? 0.0 : wrap_angle(turn) / 2) +
+                             (s[i].speed + s[i + 1].speed < 0 ? std::numbers::pi : 0.0);
+      if (heading != h) {
+        h = heading;
+        u = direction(h);
+      }
+      visit(d, u);
+      ++n;
+    }
+    return n;
+  };
+  // More than half of the steps beyond `threshold`: the dot product decides, no arctangent.
+  const double cos_threshold = std::cos(threshold);
+  const auto disagrees = [&](double moving) {
+    std::size_t beyond = 0;
+    const std::size_t n = steps(moving, [&](const Vec2& d, const Vec2& u) {
+      const double along = d.dot(u);  // beyond: along < cos·|d|, without the square root
+      beyond += along < 0 || along * along < cos_threshold * cos_threshold * d.squaredNorm();
+    });
+    return n >= kMinSteps && beyond > n / 2;
+  };
+  if (s.size() < 4 || !disagrees(kMovingStep)) return std::nullopt;
+  // A step compared must be long against the noise of its ends (σ̂ from third differences,
+  // which a wrong heading does not touch): at 10σ̂ the noise turns it by ≈ 8° at most.
+  const double moving = std::max(kMovingStep, 10 * estimate_noise(x).position);
+  if (!disagrees(moving)) return std::nullopt;
+  std::vector<double> angles;
+  steps(moving, [&](const Vec2& d, const Vec2& u) {
+    angles.push_back(std::atan2(std::abs(u.x() * d.y() - u.y() * d.x()), d.dot(u)));
+  });
+  return median(std::move(angles));
 }
 
 std::optional<Trajectory> denoised(const Trajectory& x, const RateNoise& rate_noise) {

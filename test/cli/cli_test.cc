@@ -171,6 +171,52 @@ TEST_F(Cli, InitiatorNotLoggedFromThePorOnExitsTwo) {
   expect_bad_por(scenes.string(), meta, "before the initiator 'lead' is logged (from 2 s)");
 }
 
+// A follower driving along x at `velocity` m/s for 4 s (rows every 0.1 s), its heading and
+// speed columns written as given, and a car standing 40 m ahead.
+std::string scene_with_follower(double velocity, const std::string& heading, double speed) {
+  std::ostringstream s;
+  s << "scene_id,agent_id,agent_type,t,x,y,heading,speed,length,width\n";
+  for (int k = 0; k <= 40; ++k) {
+    s << "s,follower,passenger," << 0.1 * k << ',' << 0.1 * k * velocity << ",0," << heading
+      << ',' << speed << ",4.5,1.8\n";
+  }
+  for (int k = 0; k <= 40; ++k) s << "s,lead,passenger," << 0.1 * k << ",40,0,0,0,4.5,1.8\n";
+  return s.str();
+}
+
+// The heading is the direction of travel in radians: a car driving west written with 180
+// (degrees) is read as 180 rad ≡ −2.2124 rad, 53° from west — bad input naming the file,
+// the scene's first line, the field, the agent and the angle.
+TEST_F(Cli, AHeadingInDegreesIsBadInputNamingTheField) {
+  const fs::path scenes = write("scenes.csv", scene_with_follower(-15, "180", 15));
+  const Result r = run("score --scenes " + scenes.string() + " --out " +
+                       (dir_ / "results.csv").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("scenes.csv:2: field 'heading'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("agent 'follower'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("median 53°"), std::string::npos) << r.err;
+  expect_no_output_left("results.csv");
+  // Written in radians (π), the same log scores.
+  const fs::path radians = write("radians.csv", scene_with_follower(-15, "3.14159265358979", 15));
+  EXPECT_EQ(run("score --scenes " + radians.string() + " --out " +
+                (dir_ / "results.csv").string()).code, 0);
+}
+
+// The speed is signed along the heading: a car reversing along −x at 5 m/s with heading 0
+// and an unsigned speed moves at 180° to what its columns say; signed, it scores.
+TEST_F(Cli, AnUnsignedSpeedWhileReversingIsBadInput) {
+  const fs::path scenes = write("scenes.csv", scene_with_follower(-5, "0", 5));
+  const Result r = run("score --scenes " + scenes.string() + " --out " +
+                       (dir_ / "results.csv").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("scenes.csv:2: field 'heading'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("median 180°"), std::string::npos) << r.err;
+  expect_no_output_left("results.csv");
+  const fs::path signed_speed = write("signed.csv", scene_with_follower(-5, "0", -5));
+  EXPECT_EQ(run("score --scenes " + signed_speed.string() + " --out " +
+                (dir_ / "results.csv").string()).code, 0);
+}
+
 TEST_F(Cli, UnknownModelKeyExitsTwo) {
   const fs::path model = write("model.yaml",
                                "responders:\n  passenger:\n    default:\n"

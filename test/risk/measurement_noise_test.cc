@@ -176,15 +176,15 @@ TEST(MeasurementNoise, AQuadraticMotionIsKeptByTheSmoothing) {
   EXPECT_LT(std::sqrt(smoothed), 0.5 * std::sqrt(raw));
 }
 
-// The example scenes (scenarios/examples) by id, each agent's positions moved by 5 cm of
+// The example scenes (scenarios/examples) by id, each agent's positions moved by `sigma` of
 // Gaussian noise (none when `seed` is 0).
-std::map<std::string, Scene> example_scenes(unsigned seed) {
+std::map<std::string, Scene> example_scenes(unsigned seed, double sigma = 0.05) {
   SceneReader reader(std::filesystem::path(FRACCOL_SOURCE_DIR) / "scenarios/examples/scenes.csv");
   std::map<std::string, Scene> out;
   unsigned agent = 0;
   while (std::optional<Scene> s = reader.next()) {
     if (seed != 0) {
-      for (Trajectory& t : s->agents) t = with_noise(t, 0.05, 0, 0, seed * 100 + agent++);
+      for (Trajectory& t : s->agents) t = with_noise(t, sigma, 0, 0, seed * 100 + agent++);
     }
     out.emplace(s->id, std::move(*s));
   }
@@ -217,6 +217,32 @@ TEST(MeasurementNoise, ExampleScenesWithFiveCentimetresOfNoiseKeepTypeRolesAndPo
     }
   }
   EXPECT_GT(raw_worst, 0.3);
+}
+
+TEST(MeasurementNoise, AHeadingThatIsNotTheDirectionOfTravelIsFound) {
+  constexpr double k30 = 30 * kPi / 180;
+  // The manoeuvring car agrees with itself; so does every example with 10 cm of noise on its
+  // positions, the walker's 0.14 m steps included (shorter than 10σ̂, they are not compared).
+  EXPECT_FALSE(heading_disagreement(manoeuvring_car(), k30).has_value());
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    for (const auto& [id, scene] : example_scenes(seed, 0.10)) {
+      for (const Trajectory& t : scene.agents) {
+        EXPECT_FALSE(heading_disagreement(t, k30).has_value()) << id << " " << t.id;
+      }
+    }
+  }
+  // Turned by 40° (a heading off its travel), it is found, and the median says by how much;
+  // an unsigned speed while reversing reads as 180°.
+  Trajectory turned = manoeuvring_car();
+  for (AgentState& a : turned.samples) a.heading = wrap_angle(a.heading + 40 * kPi / 180);
+  const std::optional<double> off = heading_disagreement(turned, k30);
+  ASSERT_TRUE(off.has_value());
+  EXPECT_NEAR(*off, 40 * kPi / 180, 1e-3);
+  Trajectory reversing = manoeuvring_car();
+  for (AgentState& a : reversing.samples) a.heading = wrap_angle(a.heading + kPi);
+  EXPECT_NEAR(heading_disagreement(reversing, k30).value_or(0), kPi, 0.01);
+  for (AgentState& a : reversing.samples) a.speed = -a.speed;
+  EXPECT_FALSE(heading_disagreement(reversing, k30).has_value());
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::string parameter_yaml(const risk::DistributionFit& f, std::size_t bins) {
   if (f.family == risk::FitFamily::kPmf) {
     return "{values: " + list(f.pmf.values) + ", probs: " + list(f.pmf.probs) + "}";
   }
-  std::string s = "{" + std::string(risk::to_string(f.family)) + ": " + list({f.mu, f.sigma});
+  std::string s = fmt::format("{{{}: {}", risk::to_string(f.family), list({f.mu, f.sigma}));
   if (f.clip) s += ", clip: " + list({f.clip->first, f.clip->second});
   return s + ", bins: " + std::to_string(bins) + "}";
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <map>
+#include <numbers>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -59,6 +61,11 @@ risk::ConflictCase make_case(risk::Scene&& scene, const risk::ConflictAnalysis& 
   return c;
 }
 
+// Beyond this median angle between a log's motion and its heading (measurement_noise.h) the
+// heading column does not describe the motion: noise of a few centimetres gives a few
+// degrees, a heading in degrees tens.
+constexpr double kHeadingDisagreement = 30 * std::numbers::pi / 180;
+
 constexpr const char* kRolloutsHeader = "scene_id,hrt,jerk,decel,weight,level,t_contact,delta_v";
 
 // One --rollouts row per grid point of the scene (ScoreArgs::rollouts); format_number
@@ -107,9 +114,21 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     meta_used += m != nullptr;
     if (inputs.require_gt) require_gt(*scene, m, meta_file);
     const std::size_t first_line = scene->first_line;
-    // A log with measurement noise is analysed and scored smoothed (README "Noisy logs").
+    // A log with measurement noise is analysed and scored smoothed (README "Noisy logs");
+    // one whose heading is not its direction of travel is bad input.
     for (risk::Trajectory& agent : scene->agents) {
       ++agents;
+      if (const std::optional<double> off =
+              risk::heading_disagreement(agent, kHeadingDisagreement)) {
+        throw InputError(reader.file_name(), first_line, "heading",
+                         fmt::format("scene '{}', agent '{}': its positions move at a median "
+                                     "{:.0f}° to the direction its heading and speed give; the "
+                                     "heading is the direction of travel in radians, "
+                                     "counter-clockwise from +x, and the speed is negative when "
+                                     "reversing (a heading in degrees or as a compass bearing, "
+                                     "or an unsigned speed, gives this)",
+                                     scene->id, agent.id, *off * 180 / std::numbers::pi));
+      }
       if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
         const risk::NoiseEstimate noise = risk::estimate_noise(agent);
         spdlog::debug("scene {}: agent {} smoothed (noise: position {:.3g} m, heading {:.3g} rad, "

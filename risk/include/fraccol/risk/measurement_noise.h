@@ -48,6 +48,15 @@ NoiseEstimate estimate_noise(const Trajectory& x);
 /// step/2 that meets it, kMaxSmoothingWidth if none does.
 double smoothing_width(double sigma, double step, double rate_noise);
 
+/// The median angle between each step's displacement (of steps at least 0.2 m and 10 σ̂
+/// long, σ̂ the position's third-difference noise) and the direction the log's heading and
+/// speed give it — along the heading, or against it where the speed is negative
+/// (reversing) [rad, 0 … π], when that median is above `threshold`; nullopt when it is not,
+/// or with fewer than ten such steps. Noise of a few centimetres moves it by a few degrees;
+/// a heading in degrees or as a compass bearing, or an unsigned speed while reversing, by
+/// tens. A log that agrees costs one pass without trigonometry but where its heading changes.
+std::optional<double> heading_disagreement(const Trajectory& x, double threshold);
+
 /// The noise each rate may keep after smoothing (the caller's cues over six).
 struct RateNoise {
   double position;  ///< [m/s]
