@@ -58,6 +58,12 @@ class Cli : public ::testing::Test {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
 
+  // `fraccol score` of `text` written as DIR/scenes.csv into DIR/results.csv.
+  Result score_scene_text(const std::string& text) {
+    const fs::path scenes = write("scenes.csv", text);
+    return run("score --scenes " + scenes.string() + " --out " + (dir_ / "results.csv").string());
+  }
+
   // The directory holds nothing but the inputs and the captured streams.
   void expect_no_output_left(const std::string& results_name) {
     for (const auto& e : fs::directory_iterator(dir_)) {
@@ -188,33 +194,25 @@ std::string scene_with_follower(double velocity, const std::string& heading, dou
 // (degrees) is read as 180 rad ≡ −2.2124 rad, 53° from west — bad input naming the file,
 // the scene's first line, the field, the agent and the angle.
 TEST_F(Cli, AHeadingInDegreesIsBadInputNamingTheField) {
-  const fs::path scenes = write("scenes.csv", scene_with_follower(-15, "180", 15));
-  const Result r = run("score --scenes " + scenes.string() + " --out " +
-                       (dir_ / "results.csv").string());
+  const Result r = score_scene_text(scene_with_follower(-15, "180", 15));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenes.csv:2: field 'heading'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("agent 'follower'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("median 53°"), std::string::npos) << r.err;
   expect_no_output_left("results.csv");
   // Written in radians (π), the same log scores.
-  const fs::path radians = write("radians.csv", scene_with_follower(-15, "3.14159265358979", 15));
-  EXPECT_EQ(run("score --scenes " + radians.string() + " --out " +
-                (dir_ / "results.csv").string()).code, 0);
+  EXPECT_EQ(score_scene_text(scene_with_follower(-15, "3.14159265358979", 15)).code, 0);
 }
 
 // The speed is signed along the heading: a car reversing along −x at 5 m/s with heading 0
 // and an unsigned speed moves at 180° to what its columns say; signed, it scores.
 TEST_F(Cli, AnUnsignedSpeedWhileReversingIsBadInput) {
-  const fs::path scenes = write("scenes.csv", scene_with_follower(-5, "0", 5));
-  const Result r = run("score --scenes " + scenes.string() + " --out " +
-                       (dir_ / "results.csv").string());
+  const Result r = score_scene_text(scene_with_follower(-5, "0", 5));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenes.csv:2: field 'heading'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("median 180°"), std::string::npos) << r.err;
   expect_no_output_left("results.csv");
-  const fs::path signed_speed = write("signed.csv", scene_with_follower(-5, "0", -5));
-  EXPECT_EQ(run("score --scenes " + signed_speed.string() + " --out " +
-                (dir_ / "results.csv").string()).code, 0);
+  EXPECT_EQ(score_scene_text(scene_with_follower(-5, "0", -5)).code, 0);
 }
 
 TEST_F(Cli, UnknownModelKeyExitsTwo) {
