@@ -126,7 +126,7 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
                                      "heading is the direction of travel in radians, "
                                      "counter-clockwise from +x, and the speed is negative when "
                                      "reversing (a heading in degrees or as a compass bearing, "
-                                     "or an unsigned speed, gives this)",
+                                     "or an unsigned speed, can give this)",
                                      scene->id, agent.id, *off * 180 / std::numbers::pi));
       }
       if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
@@ -164,10 +164,10 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     }
   }
   if (smoothed > 0) {
-    spdlog::warn("{} of {} agents' logs have measurement noise (above {} m, {} rad or {} m/s); "
-                 "they were analysed and scored smoothed (README \"Noisy logs\"; --verbose "
-                 "lists them)", smoothed, agents, risk::kNoisyPosition, risk::kNoisyHeading,
-                 risk::kNoisySpeed);
+    spdlog::warn("{} of {} agents' logs have measurement noise (their positions move more than "
+                 "{} m sideways of their own heading); they were analysed and scored smoothed "
+                 "(README \"Noisy logs\"; --verbose lists them)",
+                 smoothed, agents, risk::kNoisyPosition);
   }
 }
 

@@ -27,6 +27,12 @@ struct AnalysisOverrides {
   std::optional<ConflictType> type;
 };
 
+/// A log with measurement noise (measurement_noise.h: its positions move sideways of its own
+/// heading) smoothed until the noise left in each rate the analysis reads — lateral speed,
+/// yaw rate, acceleration — is a sixth of that rate's cue; nullopt for a log without.
+/// Offline scenes are read through it (score_scenes).
+std::optional<Trajectory> denoised_for_analysis(const Trajectory& x);
+
 /// Analyses two trajectories of one scene. Recognised types: rear-end (lead stopped /
 /// decelerating / slower / accelerating then braking, follower manoeuvre), cut-in,
 /// lane-change sideswipe, pull-out, drift, motorcycle filtering, same-direction turn, head-on,
@@ -40,11 +46,6 @@ struct AnalysisOverrides {
 /// With the agents' road context (right_of_way.h) the right of way decides the initiator of
 /// crossing conflicts (and of VRU conflicts at a crossing) and the type where it can; what the
 /// overrides give still wins.
-/// A noisy log (measurement_noise.h) smoothed until the noise left in each rate the analysis
-/// reads — lateral speed, yaw rate, acceleration — is a sixth of that rate's cue; nullopt
-/// when no column of the log is noisy. Offline scenes are read through it (score_scenes).
-std::optional<Trajectory> denoised_for_analysis(const Trajectory& x);
-
 ConflictAnalysis analyse_conflict(const Trajectory& a, const Trajectory& b,
                                   const AnalysisOverrides& overrides = {},
                                   const SceneContext& context = {});
