@@ -184,6 +184,11 @@ TEST(BudgetParse, AQuantileThatIsNotOneOfTheBlocksNamesTheNearest) {
             "a prior's drawn models; fc.total.QUANTILE takes one of q01, q05, q10, q25, q50, q75, "
             "q90, q95, q99; did you mean 'q90'?");
   EXPECT_NE(parse_error("fc.L0.p95<=1").find("did you mean 'q95'?"), std::string::npos);
+  // A percentage that is not a block: the numerically nearest (q91 is one letter from q01
+  // and from q90 alike).
+  EXPECT_NE(parse_error("fc.total.q91<=1").find("did you mean 'q90'?"), std::string::npos);
+  EXPECT_NE(parse_error("fc.total.q5<=1").find("did you mean 'q05'?"), std::string::npos);
+  EXPECT_NE(parse_error("fc.total.q100<=1").find("did you mean 'q99'?"), std::string::npos);
 }
 
 TEST(BudgetParse, AQuantileWithoutAPriorNamesTheFlag) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <string_view>
 
@@ -162,6 +163,24 @@ double parse_limit(const std::string& text, std::string_view number) {
   return value;
 }
 
+// The quantile to suggest for `name`: for q followed by a percentage (q91, q5, q090) the
+// numerically nearest of kPriorQuantiles, else the nearest spelling.
+std::string nearest_quantile(std::string_view name) {
+  unsigned percent = 0;
+  const char* end = name.data() + name.size();
+  if (name.size() >= 2 && name[0] == 'q' &&
+      std::from_chars(name.data() + 1, end, percent).ptr == end) {
+    const auto distance = [&](std::string_view q) {
+      return std::abs(static_cast<int>(*prior_quantile(q) * 100 + 0.5) - static_cast<int>(percent));
+    };
+    const auto best = std::min_element(
+        kPriorQuantiles.begin(), kPriorQuantiles.end(),
+        [&](std::string_view a, std::string_view b) { return distance(a) < distance(b); });
+    return fmt::format("; did you mean '{}'?", *best);
+  }
+  return risk::did_you_mean(name, kPriorQuantiles);
+}
+
 // fc.X.qNN: a quantile of Σ over a prior's drawn models (prior_summary.h). true when the path
 // is one; a path fc.X.NAME whose NAME is no quantile is refused with the nearest.
 bool is_prior_quantile(const std::string& text, const std::vector<std::string>& path) {
@@ -170,7 +189,7 @@ bool is_prior_quantile(const std::string& text, const std::vector<std::string>& 
   bad_budget(text, fmt::format("'{}' is not a quantile over a prior's drawn models; "
                                "fc.{}.QUANTILE takes one of {}{}",
                                path[2], path[1], risk::join_names(kPriorQuantiles),
-                               risk::did_you_mean(path[2], kPriorQuantiles)));
+                               nearest_quantile(path[2])));
 }
 
 Budget parse_budget(const std::string& given) {
