@@ -585,7 +585,8 @@ TEST(RunGate, AnUnknownQuantileExitsTwoWithTheNearest) {
                                            "not a quantile"),
             std::string::npos)
       << slurp(dir / "stderr.txt");
-  EXPECT_NE(slurp(dir / "stderr.txt").find("did you mean 'q90'?"), std::string::npos);
+  // q9 is the 9 % quantile: the nearest block is q10.
+  EXPECT_NE(slurp(dir / "stderr.txt").find("did you mean 'q10'?"), std::string::npos);
   EXPECT_FALSE(fs::exists(run));
 }
 
