@@ -50,6 +50,24 @@ std::vector<double> unwrapped_headings(const std::vector<AgentState>& s) {
   return h;
 }
 
+// Each step i → i + 1 to `visit(d, u, turn)`: its displacement d, the unit vector u of its
+// mean heading and the wrapped heading change `turn` (one sine and cosine while the mean
+// heading repeats, as it does on a straight road).
+template <class Visit>
+void for_each_step(const std::vector<AgentState>& s, Visit visit) {
+  double h = std::numeric_limits<double>::quiet_NaN();
+  Vec2 u = Vec2::Zero();
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const double change = s[i + 1].heading - s[i].heading;
+    const double turn = change == 0 ? 0.0 : wrap_angle(change);
+    if (const double mean = s[i].heading + turn / 2; mean != h) {
+      h = mean;
+      u = direction(h);
+    }
+    visit(Vec2(s[i + 1].x - s[i].x, s[i + 1].y - s[i].y), u, turn, i);
+  }
+}
+
 // Each straight step's displacement sideways of its mean heading, to `visit`: the steps that
 // turn by at most kStraightStep. A simulator moves a vehicle along its heading — on a
 // straight step by exactly nothing sideways, whatever its speed or its lane's length
@@ -59,18 +77,11 @@ std::vector<double> unwrapped_headings(const std::vector<AgentState>& s) {
 template <class Visit>
 std::size_t sideways_steps(const std::vector<AgentState>& s, Visit visit) {
   std::size_t steps = 0;
-  double h = std::numeric_limits<double>::quiet_NaN(), c = 0, n = 0;
-  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const double turn = wrap_angle(s[i + 1].heading - s[i].heading);
-    if (std::abs(turn) > kStraightStep) continue;
-    if (const double mean = s[i].heading + turn / 2; mean != h) {
-      h = mean;  // a straight road keeps its heading: one sine and cosine
-      c = std::cos(h);
-      n = std::sin(h);
-    }
-    visit(std::abs(-(s[i + 1].x - s[i].x) * n + (s[i + 1].y - s[i].y) * c));
+  for_each_step(s, [&](const Vec2& d, const Vec2& u, double turn, std::size_t) {
+    if (std::abs(turn) > kStraightStep) return;
+    visit(std::abs(u.x() * d.y() - u.y() * d.x()));
     ++steps;
-  }
+  });
   return steps;
 }
 
@@ -94,9 +105,7 @@ bool moves_sideways(const std::vector<AgentState>& s) {
 double median_step(const std::vector<AgentState>& s) {
   std::vector<double> steps;
   for (std::size_t i = 1; i < s.size(); ++i) steps.push_back(s[i].t - s[i - 1].t);
-  auto middle = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);
-  std::nth_element(steps.begin(), middle, steps.end());
-  return *middle;
+  return median(std::move(steps));
 }
 
 // Local quadratic regression of `values` at every sample time, Gaussian weights of width h.
@@ -172,24 +181,14 @@ double smoothing_width(double sigma, double step, double rate_noise) {
 std::optional<double> heading_disagreement(const Trajectory& x, double threshold) {
   const std::vector<AgentState>& s = x.samples;
   // Each step at least `moving` long, with the direction the log says it travels: along
-  // its mean heading, backwards when reversing (one sine and cosine while that repeats).
+  // its mean heading, backwards when reversing.
   const auto steps = [&](double moving, auto visit) {
     std::size_t n = 0;
-    double h = std::numeric_limits<double>::quiet_NaN();
-    Vec2 u = Vec2::Zero();
-    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-      const Vec2 d(s[i + 1].x - s[i].x, s[i + 1].y - s[i].y);
-      if (d.squaredNorm() < moving * moving) continue;
-      const double turn = s[i + 1].heading - s[i].heading;
-      const double heading = s[i].heading + (turn == 0 ? 0.0 : wrap_angle(turn) / 2) +
-                             (s[i].speed + s[i + 1].speed < 0 ? std::numbers::pi : 0.0);
-      if (heading != h) {
-        h = heading;
-        u = direction(h);
-      }
-      visit(d, u);
+    for_each_step(s, [&](const Vec2& d, const Vec2& u, double, std::size_t i) {
+      if (d.squaredNorm() < moving * moving) return;
+      visit(d, s[i].speed + s[i + 1].speed < 0 ? Vec2(-u) : u);
       ++n;
-    }
+    });
     return n;
   };
   // More than half of the steps beyond `threshold`: the dot product decides, no arctangent.

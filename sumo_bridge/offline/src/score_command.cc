@@ -130,10 +130,12 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
                                      scene->id, agent.id, *off * 180 / std::numbers::pi));
       }
       if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
-        const risk::NoiseEstimate noise = risk::estimate_noise(agent);
-        spdlog::debug("scene {}: agent {} smoothed (noise: position {:.3g} m, heading {:.3g} rad, "
-                      "speed {:.3g} m/s)", scene->id, agent.id, noise.position, noise.heading,
-                      noise.speed);
+        if (spdlog::should_log(spdlog::level::debug)) {  // the estimate again, for --verbose only
+          const risk::NoiseEstimate noise = risk::estimate_noise(agent);
+          spdlog::debug("scene {}: agent {} smoothed (noise: sideways {:.3g} m, heading {:.3g} "
+                        "rad, speed {:.3g} m/s)", scene->id, agent.id, noise.kinematic,
+                        noise.heading, noise.speed);
+        }
         agent = std::move(*smooth);
         ++smoothed;
       }
