@@ -12,20 +12,6 @@ namespace {
 // normal does not depend on which box is a and which is b.
 constexpr double kDepthTieTolerance = 1e-12;  // [m]
 
-struct Interval {
-  double lo;
-  double hi;
-};
-
-// Projection of a box with unit heading vector `u` onto `axis`.
-Interval project(const OrientedBox& box, const Vec2& u, const Vec2& axis) {
-  const Vec2 v(-u.y(), u.x());
-  const double c = box.center.dot(axis);
-  const double half =
-      0.5 * box.length * std::abs(u.dot(axis)) + 0.5 * box.width * std::abs(v.dot(axis));
-  return {c - half, c + half};
-}
-
 struct AxisPenetration {
   Vec2 axis;     // unit, canonical orientation (see canonical_axis); breaks depth ties
   Vec2 normal;   // ±axis, the direction in which moving b separates the boxes soonest
@@ -39,23 +25,38 @@ Vec2 canonical_axis(const Vec2& axis) {
   return flip ? Vec2(-axis) : axis;
 }
 
+double dot(const Vec2& p, const Vec2& q) { return p.x() * q.x() + p.y() * q.y(); }
+
+// The penetration along `axis` (canonical) of boxes centred at ca and cb whose projections
+// have the half extents ha and hb.
+AxisPenetration along(const Vec2& axis, const Vec2& ca, double ha, const Vec2& cb, double hb) {
+  const double pa = ca.dot(axis), pb = cb.dot(axis);
+  // Pushing b forward needs pa.hi − pb.lo, backward pb.hi − pa.lo; the smaller one is the
+  // direction from a's centre toward b's centre (their difference is 2·(c_a − c_b)·axis).
+  const double forward = (pa + ha) - (pb - hb);
+  const double backward = (pb + hb) - (pa - ha);
+  return forward <= backward ? AxisPenetration{axis, axis, forward}
+                             : AxisPenetration{axis, -axis, backward};
+}
+
 // The four face normals of the two boxes with the projection overlap on each.
+// A box's half extent along a unit axis n is ½L·|u·n| + ½W·|v·n| (v = ẑ × u). The absolute
+// values need no canonical orientation, and of the sixteen products only four differ, each
+// computed once, bit for bit as the projection would: along its own axes a box's cross term
+// is exactly 0 (so its extent is ½L·(u·u) or ½W·(u·u)), and between the boxes
+// |u_a·u_b| = |v_a·v_b| and |u_a·v_b| = |v_a·u_b| exactly (IEEE products commute, and a
+// difference rounds to the negation of the reversed difference).
 std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua,
                                             const OrientedBox& b, const Vec2& ub) {
-  const std::array<Vec2, 4> axes = {ua, Vec2(-ua.y(), ua.x()), ub, Vec2(-ub.y(), ub.x())};
-  std::array<AxisPenetration, 4> out;
-  for (std::size_t i = 0; i < axes.size(); ++i) {
-    const Vec2 axis = canonical_axis(axes[i]);
-    const Interval pa = project(a, ua, axis);
-    const Interval pb = project(b, ub, axis);
-    // Pushing b forward needs pa.hi − pb.lo, backward pb.hi − pa.lo; the smaller one is the
-    // direction from a's centre toward b's centre (their difference is 2·(c_a − c_b)·axis).
-    const double forward = pa.hi - pb.lo;
-    const double backward = pb.hi - pa.lo;
-    out[i] = forward <= backward ? AxisPenetration{axis, axis, forward}
-                                 : AxisPenetration{axis, -axis, backward};
-  }
-  return out;
+  const Vec2 va(-ua.y(), ua.x()), vb(-ub.y(), ub.x());
+  const double la = 0.5 * a.length, wa = 0.5 * a.width;
+  const double lb = 0.5 * b.length, wb = 0.5 * b.width;
+  const double na = std::abs(dot(ua, ua)), nb = std::abs(dot(ub, ub));
+  const double c = std::abs(dot(ua, ub)), s = std::abs(dot(va, ub));
+  return {along(canonical_axis(ua), a.center, la * na, b.center, lb * c + wb * s),
+          along(canonical_axis(va), a.center, wa * na, b.center, lb * s + wb * c),
+          along(canonical_axis(ub), a.center, la * c + wa * s, b.center, lb * nb),
+          along(canonical_axis(vb), a.center, la * s + wa * c, b.center, wb * nb)};
 }
 
 bool all_overlap(const std::array<AxisPenetration, 4>& pens) {
@@ -86,32 +87,51 @@ struct Polygon {
 };
 
 // Sutherland–Hodgman: clips `subject` by the half-plane left of the directed edge p→q.
-Polygon clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q) {
-  Polygon out;
+// Each vertex's side is computed once (the two edges at a vertex share it); a subject
+// wholly inside or wholly outside is not copied (`out` is then left as it was).
+enum class Clip { kInside, kOutside, kClipped };
+Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
   const Vec2 edge = q - p;
-  auto side = [&](const Vec2& x) { return cross(edge, x - p); };
+  std::array<double, 8> side;
+  bool all_in = true, any_in = false;
   for (std::size_t i = 0; i < subject.n; ++i) {
+    side[i] = cross(edge, subject.v[i] - p);
+    all_in = all_in && side[i] >= 0;
+    any_in = any_in || side[i] >= 0;
+  }
+  if (all_in) return Clip::kInside;
+  if (!any_in) return Clip::kOutside;
+  out.n = 0;
+  for (std::size_t i = 0; i < subject.n; ++i) {
+    const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
     const Vec2& cur = subject.v[i];
-    const Vec2& next = subject.v[(i + 1) % subject.n];
-    const double sc = side(cur);
-    const double sn = side(next);
+    const double sc = side[i];
+    const double sn = side[j];
     if (sc >= 0 && out.n < out.v.size()) out.v[out.n++] = cur;
     if ((sc >= 0) != (sn >= 0) && out.n < out.v.size()) {
-      out.v[out.n++] = cur + (sc / (sc - sn)) * (next - cur);
+      out.v[out.n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
     }
   }
-  return out;
+  return Clip::kClipped;
 }
 
 Polygon intersection_polygon(const FramedBox& a, const FramedBox& b) {
-  const std::array<Vec2, 4> ca = corners(a);
+  std::array<Polygon, 2> poly;  // clipped from one into the other
+  std::size_t now = 0;
+  for (const Vec2& c : corners(a)) poly[0].v[poly[0].n++] = c;
   const std::array<Vec2, 4> cb = corners(b);
-  Polygon poly;
-  for (const Vec2& c : ca) poly.v[poly.n++] = c;
-  for (std::size_t i = 0; i < cb.size() && poly.n > 0; ++i) {
-    poly = clip_left_of(poly, cb[i], cb[(i + 1) % cb.size()]);
+  for (std::size_t i = 0; i < cb.size(); ++i) {
+    switch (clip_left_of(poly[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1], poly[1 - now])) {
+      case Clip::kOutside:
+        return {};
+      case Clip::kClipped:
+        now = 1 - now;
+        break;
+      case Clip::kInside:
+        break;
+    }
   }
-  return poly;
+  return poly[now];
 }
 
 // Area and area centroid of a simple polygon (shoelace); the vertex mean and area 0 when the
@@ -120,12 +140,13 @@ Overlap area_centroid(const Polygon& poly) {
   const Vec2 origin = poly.v[0];  // shifting to a vertex keeps the sums well conditioned
   double twice_area = 0;
   Vec2 weighted = Vec2::Zero();
+  Vec2 p = poly.v[0] - origin;
   for (std::size_t i = 0; i < poly.n; ++i) {
-    const Vec2 p = poly.v[i] - origin;
-    const Vec2 q = poly.v[(i + 1) % poly.n] - origin;
+    const Vec2 q = poly.v[i + 1 == poly.n ? 0 : i + 1] - origin;
     const double w = cross(p, q);
     twice_area += w;
     weighted += w * (p + q);
+    p = q;
   }
   if (std::abs(twice_area) > 1e-18) {
     return {0.5 * std::abs(twice_area), origin + weighted / (3.0 * twice_area)};

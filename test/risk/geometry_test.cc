@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace fraccol::risk {
 namespace {
@@ -270,6 +272,94 @@ TEST(FramedBox, EveryTestEqualsItsOrientedBoxOverloadExactly) {
     }
   }
   EXPECT_GT(overlapping, 2000);
+}
+
+
+// The separating-axis test and the overlap polygon are written for speed (geometry.cc); they
+// must return, bit for bit, what the plain formulas give — a projection of each box onto each
+// face normal, and a Sutherland–Hodgman clip of a's corners by b's edges — since every score
+// depends on them. Headings include exact multiples of a right angle and equal headings,
+// where the cross terms vanish.
+struct PlainProjection {
+  double lo, hi;
+};
+PlainProjection plain_project(const FramedBox& box, const Vec2& axis) {
+  const Vec2 v(-box.u.y(), box.u.x());
+  const double c = box.box.center.dot(axis);
+  const double half = 0.5 * box.box.length * std::abs(box.u.dot(axis)) +
+                      0.5 * box.box.width * std::abs(v.dot(axis));
+  return {c - half, c + half};
+}
+
+std::array<FacePenetration, 4> plain_penetrations(const FramedBox& a, const FramedBox& b) {
+  const std::array<Vec2, 4> axes = {a.u, Vec2(-a.u.y(), a.u.x()), b.u, Vec2(-b.u.y(), b.u.x())};
+  std::array<FacePenetration, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const bool flip = axes[i].x() < 0 || (axes[i].x() == 0 && axes[i].y() < 0);
+    const Vec2 axis = flip ? Vec2(-axes[i]) : axes[i];
+    const PlainProjection pa = plain_project(a, axis), pb = plain_project(b, axis);
+    const double forward = pa.hi - pb.lo, backward = pb.hi - pa.lo;
+    out[i] = forward <= backward ? FacePenetration{axis, forward} : FacePenetration{-axis, backward};
+  }
+  return out;
+}
+
+Overlap plain_overlap(const FramedBox& a, const FramedBox& b) {
+  std::vector<Vec2> poly;
+  for (const Vec2& c : corners(a)) poly.push_back(c);
+  const std::array<Vec2, 4> cb = corners(b);
+  for (std::size_t e = 0; e < 4 && !poly.empty(); ++e) {
+    const Vec2 p = cb[e], edge = cb[(e + 1) % 4] - p;
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Vec2 cur = poly[i], next = poly[(i + 1) % poly.size()];
+      const double sc = cross(edge, cur - p), sn = cross(edge, next - p);
+      if (sc >= 0 && out.size() < 8) out.push_back(cur);
+      if ((sc >= 0) != (sn >= 0) && out.size() < 8) out.push_back(cur + (sc / (sc - sn)) * (next - cur));
+    }
+    poly = out;
+  }
+  if (poly.size() < 3) return {};
+  const Vec2 origin = poly[0];
+  double twice_area = 0;
+  Vec2 weighted = Vec2::Zero();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 p = poly[i] - origin, q = poly[(i + 1) % poly.size()] - origin;
+    twice_area += cross(p, q);
+    weighted += cross(p, q) * (p + q);
+  }
+  if (!(std::abs(twice_area) > 1e-18)) {
+    Vec2 mean = Vec2::Zero();
+    for (const Vec2& v : poly) mean += v;
+    return {0, mean / static_cast<double>(poly.size())};
+  }
+  return {0.5 * std::abs(twice_area), origin + weighted / (3.0 * twice_area)};
+}
+
+TEST(SeparatingAxes, EqualThePlainProjectionsAndClipBitForBit) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> pos(-3, 3), angle(-4, 4), size(0.3, 6);
+  std::uniform_int_distribution<int> quarter(-4, 4), kind(0, 3);
+  int overlapping = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const double ha = kind(rng) == 0 ? quarter(rng) * pi / 2 : angle(rng);
+    const int k = kind(rng);
+    const double hb = k == 0 ? quarter(rng) * pi / 2 : k == 1 ? ha : angle(rng);
+    const FramedBox a = framed({Vec2(pos(rng), pos(rng)), ha, size(rng), size(rng)});
+    const FramedBox b = framed({Vec2(pos(rng), pos(rng)), hb, size(rng), size(rng)});
+    const std::array<FacePenetration, 4> fast = face_penetrations(a, b), plain = plain_penetrations(a, b);
+    for (std::size_t j = 0; j < 4; ++j) {
+      ASSERT_EQ(fast[j].normal, plain[j].normal) << i << ' ' << j;
+      ASSERT_EQ(fast[j].depth, plain[j].depth) << i << ' ' << j;
+    }
+    const Overlap o = box_overlap(a, b), q = plain_overlap(a, b);
+    ASSERT_EQ(o.area, q.area) << i;
+    if (o.area > 0) {
+      ++overlapping;
+      ASSERT_EQ(o.centroid, q.centroid) << i;
+    }
+  }
+  EXPECT_GT(overlapping, 4000);
 }
 
 }  // namespace
