@@ -1,6 +1,5 @@
 #include "fraccol/risk/engagement.h"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -34,11 +33,7 @@ std::optional<Vec2> approach_normal(const FramedBox& a, const FramedBox& b, cons
 
 std::optional<Engagement> engagement(const FramedBox& a, const FramedBox& b,
                                      const Vec2& relative_velocity) {
-  const std::array<FacePenetration, 4> now = face_penetrations(a, b);
-  if (!std::all_of(now.begin(), now.end(),
-                   [](const FacePenetration& f) { return f.depth > kTouchTolerance; })) {
-    return std::nullopt;  // as box_contact: touching is not overlapping
-  }
+  if (!boxes_overlap(a, b)) return std::nullopt;  // as box_contact: touching is not overlapping
   const double speed = relative_velocity.norm();
   if (speed > kStillSpeed) {
     const Vec2 travel = kEngagementTravel / speed * relative_velocity;

@@ -27,48 +27,72 @@ Vec2 canonical_axis(const Vec2& axis) {
 
 double dot(const Vec2& p, const Vec2& q) { return p.x() * q.x() + p.y() * q.y(); }
 
-// The penetration along `axis` (canonical) of boxes centred at ca and cb whose projections
-// have the half extents ha and hb.
-AxisPenetration along(const Vec2& axis, const Vec2& ca, double ha, const Vec2& cb, double hb) {
-  const double pa = ca.dot(axis), pb = cb.dot(axis);
-  // Pushing b forward needs pa.hi − pb.lo, backward pb.hi − pa.lo; the smaller one is the
-  // direction from a's centre toward b's centre (their difference is 2·(c_a − c_b)·axis).
-  const double forward = (pa + ha) - (pb - hb);
-  const double backward = (pb + hb) - (pa - ha);
-  return forward <= backward ? AxisPenetration{axis, axis, forward}
-                             : AxisPenetration{axis, -axis, backward};
-}
-
-// The four face normals of the two boxes with the projection overlap on each.
+// The separating-axis test's face normals (a's two, then b's two, as they are: not yet
+// canonical) and the half extent of each box's projection onto each.
 // A box's half extent along a unit axis n is ½L·|u·n| + ½W·|v·n| (v = ẑ × u). The absolute
 // values need no canonical orientation, and of the sixteen products only four differ, each
 // computed once, bit for bit as the projection would: along its own axes a box's cross term
 // is exactly 0 (so its extent is ½L·(u·u) or ½W·(u·u)), and between the boxes
 // |u_a·u_b| = |v_a·v_b| and |u_a·v_b| = |v_a·u_b| exactly (IEEE products commute, and a
 // difference rounds to the negation of the reversed difference).
-std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua,
-                                            const OrientedBox& b, const Vec2& ub) {
+struct FaceAxes {
+  std::array<Vec2, 4> axis;
+  std::array<double, 4> half_a, half_b;
+};
+
+FaceAxes face_axes(const OrientedBox& a, const Vec2& ua, const OrientedBox& b, const Vec2& ub) {
   const Vec2 va(-ua.y(), ua.x()), vb(-ub.y(), ub.x());
   const double la = 0.5 * a.length, wa = 0.5 * a.width;
   const double lb = 0.5 * b.length, wb = 0.5 * b.width;
   const double na = std::abs(dot(ua, ua)), nb = std::abs(dot(ub, ub));
   const double c = std::abs(dot(ua, ub)), s = std::abs(dot(va, ub));
-  return {along(canonical_axis(ua), a.center, la * na, b.center, lb * c + wb * s),
-          along(canonical_axis(va), a.center, wa * na, b.center, lb * s + wb * c),
-          along(canonical_axis(ub), a.center, la * c + wa * s, b.center, lb * nb),
-          along(canonical_axis(vb), a.center, la * s + wa * c, b.center, wb * nb)};
+  return {{ua, va, ub, vb},
+          {la * na, wa * na, la * c + wa * s, la * s + wa * c},
+          {lb * c + wb * s, lb * s + wb * c, lb * nb, wb * nb}};
+}
+
+// Along one axis, the translations of b that separate the projections: pushing b forward
+// needs pa.hi − pb.lo, backward pb.hi − pa.lo; the smaller one is the direction from a's
+// centre toward b's centre (their difference is 2·(c_a − c_b)·axis).
+struct Push {
+  double forward, backward;
+};
+Push push(const Vec2& axis, const Vec2& ca, double ha, const Vec2& cb, double hb) {
+  const double pa = ca.dot(axis), pb = cb.dot(axis);
+  return {(pa + ha) - (pb - hb), (pb + hb) - (pa - ha)};
+}
+
+// The four face normals of the two boxes with the projection overlap on each.
+std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua,
+                                            const OrientedBox& b, const Vec2& ub) {
+  const FaceAxes f = face_axes(a, ua, b, ub);
+  std::array<AxisPenetration, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec2 axis = canonical_axis(f.axis[i]);
+    const Push p = push(axis, a.center, f.half_a[i], b.center, f.half_b[i]);
+    out[i] = p.forward <= p.backward ? AxisPenetration{axis, axis, p.forward}
+                                     : AxisPenetration{axis, -axis, p.backward};
+  }
+  return out;
+}
+
+// The least of the four penetrations' depths, without their normals: reversing an axis
+// exactly swaps its two pushes, so the axes need no canonical orientation here.
+double least_penetration_depth(const OrientedBox& a, const Vec2& ua, const OrientedBox& b,
+                               const Vec2& ub) {
+  const FaceAxes f = face_axes(a, ua, b, ub);
+  double least = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Push p = push(f.axis[i], a.center, f.half_a[i], b.center, f.half_b[i]);
+    const double depth = p.forward <= p.backward ? p.forward : p.backward;
+    least = i == 0 ? depth : std::min(least, depth);
+  }
+  return least;
 }
 
 bool all_overlap(const std::array<AxisPenetration, 4>& pens) {
   return std::all_of(pens.begin(), pens.end(),
                      [](const AxisPenetration& p) { return p.depth > kTouchTolerance; });
-}
-
-// The negated least penetration: box_separation.
-double least_depth(const std::array<AxisPenetration, 4>& pens) {
-  double least = pens[0].depth;
-  for (const AxisPenetration& p : pens) least = std::min(least, p.depth);
-  return -least;
 }
 
 const AxisPenetration& least_penetration(const std::array<AxisPenetration, 4>& pens) {
@@ -101,17 +125,18 @@ Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon&
   }
   if (all_in) return Clip::kInside;
   if (!any_in) return Clip::kOutside;
-  out.n = 0;
+  std::size_t n = 0;
   for (std::size_t i = 0; i < subject.n; ++i) {
     const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
     const Vec2& cur = subject.v[i];
     const double sc = side[i];
     const double sn = side[j];
-    if (sc >= 0 && out.n < out.v.size()) out.v[out.n++] = cur;
-    if ((sc >= 0) != (sn >= 0) && out.n < out.v.size()) {
-      out.v[out.n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
+    if (sc >= 0 && n < out.v.size()) out.v[n++] = cur;
+    if ((sc >= 0) != (sn >= 0) && n < out.v.size()) {
+      out.v[n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
     }
   }
+  out.n = n;
   return Clip::kClipped;
 }
 
@@ -140,13 +165,13 @@ Overlap area_centroid(const Polygon& poly) {
   const Vec2 origin = poly.v[0];  // shifting to a vertex keeps the sums well conditioned
   double twice_area = 0;
   Vec2 weighted = Vec2::Zero();
-  Vec2 p = poly.v[0] - origin;
-  for (std::size_t i = 0; i < poly.n; ++i) {
+  // The first term, from the origin itself, is an exact zero: the sums start at the second.
+  for (std::size_t i = 1; i < poly.n; ++i) {
+    const Vec2 p = poly.v[i] - origin;
     const Vec2 q = poly.v[i + 1 == poly.n ? 0 : i + 1] - origin;
     const double w = cross(p, q);
     twice_area += w;
     weighted += w * (p + q);
-    p = q;
   }
   if (std::abs(twice_area) > 1e-18) {
     return {0.5 * std::abs(twice_area), origin + weighted / (3.0 * twice_area)};
@@ -186,23 +211,24 @@ std::array<Vec2, 4> corners(const FramedBox& b) {
 }
 
 bool boxes_overlap(const OrientedBox& a, const OrientedBox& b) {
-  return all_overlap(penetrations(a, direction(a.heading), b, direction(b.heading)));
+  return boxes_overlap(framed(a), framed(b));
 }
 
 double box_separation(const OrientedBox& a, const OrientedBox& b) {
-  return least_depth(penetrations(a, direction(a.heading), b, direction(b.heading)));
+  return box_separation(framed(a), framed(b));
 }
 
 std::optional<Contact> box_contact(const OrientedBox& a, const OrientedBox& b) {
   return box_contact(framed(a), framed(b));
 }
 
+// Every depth above the tolerance is the least one above it.
 bool boxes_overlap(const FramedBox& a, const FramedBox& b) {
-  return all_overlap(penetrations(a.box, a.u, b.box, b.u));
+  return least_penetration_depth(a.box, a.u, b.box, b.u) > kTouchTolerance;
 }
 
 double box_separation(const FramedBox& a, const FramedBox& b) {
-  return least_depth(penetrations(a.box, a.u, b.box, b.u));
+  return -least_penetration_depth(a.box, a.u, b.box, b.u);
 }
 
 std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b) {

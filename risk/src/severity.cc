@@ -43,10 +43,6 @@ double estimated_mass(AgentType type, double length, double width) {
   return kCarDensity * length * width;
 }
 
-Vec2 contact_point_velocity(const CollidingAgent& agent, const Vec2& r) {
-  return agent.velocity + agent.yaw_rate * Vec2(-r.y(), r.x());
-}
-
 ImpactBody impact_body(const CollidingAgent& agent, const Vec2& r) {
   return ImpactBody{agent.body.mass, agent.body.yaw_inertia, agent.velocity, agent.yaw_rate, r};
 }
@@ -113,17 +109,14 @@ CollisionSeverity assess_collision(const CollidingAgent& a, const CollidingAgent
   CollisionSeverity out;
   if (!contact) return out;
 
-  const Vec2& r_a = contact->r_a;
-  const Vec2& r_b = contact->r_b;
-  out.contact_speed = (contact_point_velocity(a, r_a) - contact_point_velocity(b, r_b)).norm();
-
-  const ImpactResult impact = planar_impact(ImpactInput{
-      {impact_body(a, r_a), impact_body(b, r_b)}, contact->normal, config.restitution, config.mu});
+  const ImpactDeltaV impact = impact_delta_v(ImpactInput{
+      {impact_body(a, contact->r_a), impact_body(b, contact->r_b)}, contact->normal,
+      config.restitution, config.mu});
+  // The relative velocity of the two contact points, v + ω ẑ × r of each.
+  out.contact_speed = impact.contact_velocity.norm();
   // Contact points that already separate along the a→b normal exchange no impulse; the
   // equations would otherwise pull the bodies together.
-  if (impact.normal_velocity > 0) {
-    out.delta_v = {impact.bodies[0].delta_v, impact.bodies[1].delta_v};
-  }
+  if (impact.normal_velocity > 0) out.delta_v = impact.delta_v;
 
   out.vru = is_vulnerable(a.type) || is_vulnerable(b.type);
   out.level = collision_level(out.vru, out.contact_speed, out.delta_v, config.thresholds);

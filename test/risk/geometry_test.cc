@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -304,7 +307,7 @@ std::array<FacePenetration, 4> plain_penetrations(const FramedBox& a, const Fram
   return out;
 }
 
-Overlap plain_overlap(const FramedBox& a, const FramedBox& b) {
+std::vector<Vec2> plain_clip(const FramedBox& a, const FramedBox& b) {
   std::vector<Vec2> poly;
   for (const Vec2& c : corners(a)) poly.push_back(c);
   const std::array<Vec2, 4> cb = corners(b);
@@ -319,7 +322,10 @@ Overlap plain_overlap(const FramedBox& a, const FramedBox& b) {
     }
     poly = out;
   }
-  if (poly.size() < 3) return {};
+  return poly;
+}
+
+Overlap plain_area_centroid(const std::vector<Vec2>& poly) {
   const Vec2 origin = poly[0];
   double twice_area = 0;
   Vec2 weighted = Vec2::Zero();
@@ -348,15 +354,23 @@ TEST(SeparatingAxes, EqualThePlainProjectionsAndClipBitForBit) {
     const FramedBox a = framed({Vec2(pos(rng), pos(rng)), ha, size(rng), size(rng)});
     const FramedBox b = framed({Vec2(pos(rng), pos(rng)), hb, size(rng), size(rng)});
     const std::array<FacePenetration, 4> fast = face_penetrations(a, b), plain = plain_penetrations(a, b);
+    double least = plain[0].depth;
     for (std::size_t j = 0; j < 4; ++j) {
       ASSERT_EQ(fast[j].normal, plain[j].normal) << i << ' ' << j;
       ASSERT_EQ(fast[j].depth, plain[j].depth) << i << ' ' << j;
+      least = std::min(least, plain[j].depth);
     }
-    const Overlap o = box_overlap(a, b), q = plain_overlap(a, b);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(box_separation(a, b)), std::bit_cast<std::uint64_t>(-least)) << i;
+    ASSERT_EQ(boxes_overlap(a, b), least > kTouchTolerance) << i;
+    const std::vector<Vec2> poly = plain_clip(a, b);
+    const Overlap o = box_overlap(a, b);
+    const Overlap q = poly.size() < 3 ? Overlap{} : plain_area_centroid(poly);
     ASSERT_EQ(o.area, q.area) << i;
-    if (o.area > 0) {
+    if (o.area > 0) ASSERT_EQ(o.centroid, q.centroid) << i;
+    if (const std::optional<Contact> c = box_contact(a, b)) {
       ++overlapping;
-      ASSERT_EQ(o.centroid, q.centroid) << i;
+      ASSERT_EQ(c->point, poly.empty() ? Vec2(0.5 * (a.box.center + b.box.center))
+                                       : plain_area_centroid(poly).centroid) << i;
     }
   }
   EXPECT_GT(overlapping, 4000);

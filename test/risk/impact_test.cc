@@ -373,5 +373,21 @@ TEST(PlanarImpact, RotatingTheSceneRotatesTheImpulse) {
   }
 }
 
+// What the crash severity uses per colliding rollout must be planar_impact's, bit for bit.
+TEST(ImpactDeltaV, EqualsPlanarImpactExactly) {
+  RandomImpacts impacts(14);
+  for (int i = 0; i < 2000; ++i) {
+    ImpactInput in = impacts.next();
+    if (i % 2) in.mu = 0.5;  // both regimes
+    const ImpactResult full = planar_impact(in);
+    const ImpactDeltaV dv = impact_delta_v(in);
+    ASSERT_EQ(dv.delta_v[0], full.bodies[0].delta_v) << i;
+    ASSERT_EQ(dv.delta_v[1], full.bodies[1].delta_v) << i;
+    ASSERT_EQ(dv.normal_velocity, full.normal_velocity) << i;
+    ASSERT_EQ(dv.contact_velocity, contact_velocity(in.bodies[0]) - contact_velocity(in.bodies[1]))
+        << i;
+  }
+}
+
 }  // namespace
 }  // namespace fraccol::risk

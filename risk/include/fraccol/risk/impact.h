@@ -48,4 +48,13 @@ struct ImpactResult {
 /// inertias positive and finite, |normal| = 1, 0 ≤ e ≤ 1.
 ImpactResult planar_impact(const ImpactInput& input);
 
+/// What a crash severity needs of the impact, bit for bit what planar_impact gives, without
+/// the yaw-rate changes and the energy (once per colliding rollout).
+struct ImpactDeltaV {
+  std::array<double, 2> delta_v{0, 0};  ///< planar_impact's bodies[i].delta_v [m/s]
+  double normal_velocity = 0;           ///< planar_impact's normal_velocity [m/s]
+  Vec2 contact_velocity = Vec2::Zero();  ///< u = v_C1 − v_C2 before impact [m/s]
+};
+ImpactDeltaV impact_delta_v(const ImpactInput& input);
+
 }  // namespace fraccol::risk
