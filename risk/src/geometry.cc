@@ -140,15 +140,20 @@ Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon&
   return Clip::kClipped;
 }
 
-Polygon intersection_polygon(const FramedBox& a, const FramedBox& b) {
-  std::array<Polygon, 2> poly;  // clipped from one into the other
+// The intersection of a and b, clipped back and forth between the two polygons of
+// `buffers`: the one that holds it (no vertices when the boxes are apart).
+const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
+                                    std::array<Polygon, 2>& buffers) {
   std::size_t now = 0;
-  for (const Vec2& c : corners(a)) poly[0].v[poly[0].n++] = c;
+  buffers[0].n = 0;
+  for (const Vec2& c : corners(a)) buffers[0].v[buffers[0].n++] = c;
   const std::array<Vec2, 4> cb = corners(b);
   for (std::size_t i = 0; i < cb.size(); ++i) {
-    switch (clip_left_of(poly[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1], poly[1 - now])) {
+    switch (clip_left_of(buffers[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1],
+                         buffers[1 - now])) {
       case Clip::kOutside:
-        return {};
+        buffers[now].n = 0;
+        return buffers[now];
       case Clip::kClipped:
         now = 1 - now;
         break;
@@ -156,7 +161,7 @@ Polygon intersection_polygon(const FramedBox& a, const FramedBox& b) {
         break;
     }
   }
-  return poly[now];
+  return buffers[now];
 }
 
 // Area and area centroid of a simple polygon (shoelace); the vertex mean and area 0 when the
@@ -235,7 +240,8 @@ std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b) {
   const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
   if (!all_overlap(pens)) return std::nullopt;
   const AxisPenetration& least = least_penetration(pens);
-  const Polygon poly = intersection_polygon(a, b);
+  std::array<Polygon, 2> buffers;
+  const Polygon& poly = intersection_polygon(a, b, buffers);
   const Vec2 point =
       poly.n == 0 ? Vec2(0.5 * (a.box.center + b.box.center)) : area_centroid(poly).centroid;
   return Contact{point, least.normal, least.depth};
@@ -243,7 +249,8 @@ std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b) {
 
 Overlap box_overlap(const FramedBox& a, const FramedBox& b) {
   // Clipping boxes that do not overlap leaves nothing or a degenerate polygon of area 0.
-  const Polygon poly = intersection_polygon(a, b);
+  std::array<Polygon, 2> buffers;
+  const Polygon& poly = intersection_polygon(a, b, buffers);
   return poly.n < 3 ? Overlap{} : area_centroid(poly);
 }
 
