@@ -54,7 +54,8 @@ struct Agent {
 Agent agent_of(const AgentSnapshot& s) {
   const double l = 0.5 * s.box.length;
   const double w = 0.5 * s.box.width;
-  return {s.box.center, direction(s.box.heading), s.speed, s.yaw_rate, l, w,
+  const bool given = s.u.x() != 0 || s.u.y() != 0;
+  return {s.box.center, given ? s.u : direction(s.box.heading), s.speed, s.yaw_rate, l, w,
           std::sqrt(l * l + w * w)};
 }
 

@@ -197,7 +197,8 @@ std::span<const AgentSnapshot> TrajectoryStore::record(double t,
     f.samples.push_back({t, o.x, o.y, o.heading, o.speed});
     f.handles.push_back(h);
     s.snapshot.push_back(
-        {h, a.type, OrientedBox{Vec2(o.x, o.y), o.heading, a.length, a.width}, o.speed, yaw_rate});
+        {h, a.type, OrientedBox{Vec2(o.x, o.y), o.heading, a.length, a.width}, o.speed, yaw_rate,
+         o.u});
   }
   f.slot_of.assign(s.agents.size(), -1);
   for (std::size_t i = 0; i < f.handles.size(); ++i) {

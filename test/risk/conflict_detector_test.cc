@@ -497,6 +497,16 @@ TEST(ConflictDetector, ResultsDoNotDependOnTheOrderOfAgentsInTheSnapshot) {
   expect_same(shuffled, forward, 0);
 }
 
+TEST(ConflictDetector, AGivenHeadingVectorGivesWhatTheHeadingGives) {
+  std::vector<std::vector<AgentSnapshot>> steps = random_run(6, 300, 30);
+  const std::vector<std::vector<Episode>> computed = detect(steps, DetectorConfig{});
+  for (std::vector<AgentSnapshot>& s : steps) {
+    for (AgentSnapshot& a : s) a.u = direction(a.box.heading);
+  }
+  EXPECT_GT(count(computed).episodes, 50u);
+  expect_same(detect(steps, DetectorConfig{}), computed, 0);
+}
+
 TEST(ConflictDetector, ResultsDoNotChangeWhenTheSceneIsTranslatedAndRotated) {
   const std::vector<std::vector<AgentSnapshot>> steps = random_run(8, 300, 30);
   const std::vector<std::vector<Episode>> original = detect(steps, DetectorConfig{});

@@ -58,6 +58,23 @@ TEST(SumoBoundary, PoseRoundTrips) {
   }
 }
 
+TEST(SumoBoundary, TheHeadingVectorIsTheHeadingsDirectionBitForBit) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(-1000.0, 1000.0), deg(0.0, 360.0), len(0.3, 18.0);
+  for (int i = 0; i < 1000; ++i) {
+    const SumoPose p{u(rng), u(rng), deg(rng)};
+    const double length = len(rng);
+    const SumoState s = sumo_state_from_pose(2.0, p, 3.0, length);
+    const risk::AgentState plain = agent_state_from_sumo(2.0, p, 3.0, length);
+    EXPECT_EQ(s.state.x, plain.x);
+    EXPECT_EQ(s.state.y, plain.y);
+    EXPECT_EQ(s.state.heading, plain.heading);
+    EXPECT_EQ(s.u, risk::direction(plain.heading));
+    EXPECT_EQ(sumo_front_from_state(s.state, s.u, length),
+              sumo_front_from_state(plain, length));
+  }
+}
+
 TEST(SumoBoundary, VehicleClassesMapToAgentTypes) {
   EXPECT_EQ(agent_type_from_vclass("passenger"), risk::AgentType::kPassenger);
   EXPECT_EQ(agent_type_from_vclass("truck"), risk::AgentType::kTruck);

@@ -23,7 +23,7 @@ constexpr double kStraightSine = 0.005;
 // Margin added to the distance a vehicle covers within the horizon, and behind its rear [m].
 constexpr double kReachMargin = 2.0;
 
-risk::Vec2 front_of(const SumoAgent& a) { return sumo_front_from_state(a.state, a.length); }
+risk::Vec2 front_of(const SumoAgent& a) { return sumo_front_from_state(a.state, a.u, a.length); }
 
 // Projection of p on segment i of a lane: arclength and distance.
 struct Projection {
@@ -212,7 +212,7 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
   // line: a heading far from that one means it is not following the line (yet).
   const risk::RoadPath path{{points_.data() + k.path_begin, n},
                             {arclength_.data() + k.path_begin, n}, front};
-  const risk::Vec2 u = risk::direction(a.state.heading);
+  const risk::Vec2& u = a.u;
   const risk::RoadPose now = risk::pose_on_path(path, front, a.length);
   if (u.dot(now.u) <= 0 || std::abs(risk::cross(u, now.u)) > kMaxHeadingSine) {
     drop_path();

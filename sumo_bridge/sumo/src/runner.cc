@@ -186,7 +186,8 @@ class Run {
     observations_.clear();
     for (const SumoAgent& a : agents) {
       observations_.push_back(risk::AgentObservation{a.id, a.type, a.length, a.width, a.state.x,
-                                                     a.state.y, a.state.heading, a.state.speed});
+                                                     a.state.y, a.state.heading, a.state.speed,
+                                                     a.u});
     }
     const std::span<const risk::AgentSnapshot> snapshots = store_.record(t, observations_);
     road_.update(t, agents, snapshots);

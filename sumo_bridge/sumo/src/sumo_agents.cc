@@ -48,7 +48,9 @@ void AgentReader::read_one(const std::string& id, bool person, double t) {
   a.length = k.length;
   a.width = k.width;
   a.person = person;
-  a.state = agent_state_from_sumo(t, SumoPose{p.x, p.y, angle}, speed, k.length);
+  const SumoState s = sumo_state_from_pose(t, SumoPose{p.x, p.y, angle}, speed, k.length);
+  a.state = s.state;
+  a.u = s.u;
   k.t = t;
   agents_.push_back(std::move(a));
 }

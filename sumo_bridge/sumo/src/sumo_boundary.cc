@@ -18,15 +18,25 @@ double sumo_angle_from_heading(double heading) {
   return deg < 0 ? deg + 360.0 : deg;
 }
 
+SumoState sumo_state_from_pose(double t, const SumoPose& pose, double speed, double length) {
+  const double heading = heading_from_sumo_angle(pose.angle);
+  const risk::Vec2 u = risk::direction(heading);
+  const risk::Vec2 centre = risk::Vec2(pose.x, pose.y) - 0.5 * length * u;
+  return {risk::AgentState{t, centre.x(), centre.y(), heading, speed}, u};
+}
+
 risk::AgentState agent_state_from_sumo(double t, const SumoPose& pose, double speed,
                                        double length) {
-  const double heading = heading_from_sumo_angle(pose.angle);
-  const risk::Vec2 centre = risk::Vec2(pose.x, pose.y) - 0.5 * length * risk::direction(heading);
-  return risk::AgentState{t, centre.x(), centre.y(), heading, speed};
+  return sumo_state_from_pose(t, pose, speed, length).state;
+}
+
+risk::Vec2 sumo_front_from_state(const risk::AgentState& state, const risk::Vec2& u,
+                                 double length) {
+  return risk::Vec2(state.x, state.y) + 0.5 * length * u;
 }
 
 risk::Vec2 sumo_front_from_state(const risk::AgentState& state, double length) {
-  return risk::Vec2(state.x, state.y) + 0.5 * length * risk::direction(state.heading);
+  return sumo_front_from_state(state, risk::direction(state.heading), length);
 }
 
 SumoPose sumo_pose_from_state(const risk::AgentState& state, double length) {

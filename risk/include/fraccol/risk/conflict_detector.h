@@ -27,6 +27,9 @@ struct AgentSnapshot {
   OrientedBox box;      ///< footprint now; `box.center` is the box centre
   double speed = 0;     ///< [m/s], signed along `box.heading`
   double yaw_rate = 0;  ///< [rad/s], counter-clockwise positive
+  /// direction(box.heading) when the caller has it (TrajectoryStore hands on the simulator
+  /// side's), so that the detector needs no sine and cosine of its own; zero: it computes it.
+  Vec2 u = Vec2::Zero();
 };
 
 struct DetectorConfig {

@@ -25,6 +25,9 @@ struct AgentObservation {
   double y = 0;        ///< box centre [m]
   double heading = 0;  ///< [rad]
   double speed = 0;    ///< [m/s], signed along the heading
+  /// direction(heading) when the simulator side has it already (handed on to the detector);
+  /// zero: the detector computes it.
+  Vec2 u = Vec2::Zero();
 };
 
 class TrajectoryStore {

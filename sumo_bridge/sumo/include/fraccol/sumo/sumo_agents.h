@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fraccol/risk/agent.h"
+#include "fraccol/risk/geometry.h"
 #include "fraccol/risk/trajectory.h"
 
 namespace fraccol::sumo_bridge {
@@ -18,6 +19,7 @@ struct SumoAgent {
   double width = 0;
   bool person = false;
   risk::AgentState state;  ///< box centre, heading CCW from +x
+  risk::Vec2 u = risk::Vec2::UnitX();  ///< risk::direction(state.heading), computed once
 };
 
 class AgentReader {

@@ -23,13 +23,26 @@ double heading_from_sumo_angle(double angle_deg);
 /// Heading [rad] → SUMO angle [deg] in [0, 360).
 double sumo_angle_from_heading(double heading);
 
+/// An agent's state and the unit vector of its heading, u = risk::direction(state.heading),
+/// which the conversion computes anyway: what reads the agent every step (the road context,
+/// the detector) takes it instead of a sine and cosine of its own.
+struct SumoState {
+  risk::AgentState state;
+  risk::Vec2 u;
+};
+
 /// SUMO's report of one agent at time t → its state (box centre, heading, speed).
 risk::AgentState agent_state_from_sumo(double t, const SumoPose& pose, double speed,
                                        double length);
+/// The same state, with its heading's unit vector.
+SumoState sumo_state_from_pose(double t, const SumoPose& pose, double speed, double length);
 /// The inverse: the pose SUMO would report for a state (e.g. to place an agent).
 SumoPose sumo_pose_from_state(const risk::AgentState& state, double length);
 /// Its position alone, the front bumper (what tracking along a lane needs every step).
 risk::Vec2 sumo_front_from_state(const risk::AgentState& state, double length);
+/// The same with the heading's unit vector given (no trigonometry), bit for bit.
+risk::Vec2 sumo_front_from_state(const risk::AgentState& state, const risk::Vec2& u,
+                                 double length);
 
 /// Lane position SUMO uses for an agent (its front bumper, e.g. a vehicle's departPos) whose
 /// box centre is `centre_pos` metres along a straight lane.
