@@ -31,12 +31,17 @@ struct Projection {
   double distance;
 };
 
-Projection project(const TopologyLane& lane, std::size_t i, const risk::Vec2& p) {
-  const risk::Vec2 a = lane.shape[i];
-  const risk::Vec2 d = lane.shape[i + 1] - a;
-  const double l = lane.arclength[i + 1] - lane.arclength[i];
+// On the segment from a (arclength s_a) to b (arclength s_b).
+Projection project(const risk::Vec2& a, const risk::Vec2& b, double s_a, double s_b,
+                   const risk::Vec2& p) {
+  const risk::Vec2 d = b - a;
+  const double l = s_b - s_a;
   const double f = std::clamp((p - a).dot(d) / (l * l), 0.0, 1.0);
-  return {lane.arclength[i] + f * l, (a + f * d - p).norm()};
+  return {s_a + f * l, (a + f * d - p).norm()};
+}
+
+Projection project(const TopologyLane& lane, std::size_t i, const risk::Vec2& p) {
+  return project(lane.shape[i], lane.shape[i + 1], lane.arclength[i], lane.arclength[i + 1], p);
 }
 
 }  // namespace
@@ -48,6 +53,12 @@ RoadContext::RoadContext(const LaneTopology& topology, double span)
 // (tracking) over the segments around the one holding the estimated arclength — and keeps
 // its distance from the line in offset_.
 void RoadContext::locate(Track& k, const risk::Vec2& front, bool anywhere) {
+  if (!anywhere && k.single) {  // the one segment, from the track
+    const Projection p = project(k.from, k.to, k.from_s, k.to_s, front);
+    k.s = p.s;
+    offset_ = p.distance;
+    return;
+  }
   const TopologyLane& lane = topology_.lane(k.lane);
   const std::size_t segments = lane.shape.size() - 1;
   std::size_t lo = 0, hi = segments;
@@ -68,6 +79,18 @@ void RoadContext::locate(Track& k, const risk::Vec2& front, bool anywhere) {
   }
   k.s = best.s;
   offset_ = best.distance;
+  copy_segment(k, lane);
+}
+
+void RoadContext::copy_segment(Track& k, const TopologyLane& lane) const {
+  const std::size_t i = k.segment;
+  k.single = lane.shape.size() == 2;
+  k.from = lane.shape[i];
+  k.to = lane.shape[i + 1];
+  k.from_s = lane.arclength[i];
+  k.to_s = lane.arclength[i + 1];
+  k.lane_length = lane.length();
+  k.lane_width = lane.width;
 }
 
 void RoadContext::refresh(Track& k, const SumoAgent& a, const risk::Vec2& front) {
@@ -119,7 +142,7 @@ int RoadContext::next_lane(Track& k, int lane, int route_index) {
 // The vehicle's reach (its lanes within the horizon) and how to predict it.
 void RoadContext::gather(Track& k, const SumoAgent& a) {
   k.reach_size = 0;
-  k.prediction = {};
+  k.kind = risk::PathKind::kYawRate;
   if (k.lane < 0) return;
   k.reach[k.reach_size++] = k.lane;
   if (k.previous >= 0 && k.s < a.length + kReachMargin) k.reach[k.reach_size++] = k.previous;
@@ -128,7 +151,7 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
   const double ahead = speed * span_ + kReachMargin;
   std::array<int, kMaxWay> way{k.lane};
   std::size_t way_size = 1;
-  double remaining = topology_.lane(k.lane).length() - k.s;
+  double remaining = k.lane_length - k.s;
   int route_index = k.route_index;
   while (remaining < ahead && way_size < kMaxWay && k.reach_size < kMaxLanes) {
     const int cur = way[way_size - 1];
@@ -144,28 +167,27 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
   // Prediction: along the line of `way`, from the lane before (where the rear may still be)
   // to the reach of the horizon.
   if (speed <= 0) {
-    k.prediction.kind = risk::PathKind::kStraight;
+    k.kind = risk::PathKind::kStraight;
     return;
   }
   if (offset_ > kMaxOffset) return;  // beside its lane's line: its own yaw rate
-  const TopologyLane& here = topology_.lane(k.lane);
   const double behind = a.length + kReachMargin;
   // Most vehicles are mid-way along one straight segment: no line to copy.
-  if (way_size == 1 && k.s - behind >= here.arclength[k.segment] &&
-      k.s + ahead <= here.arclength[k.segment + 1]) {
-    k.prediction.kind = risk::PathKind::kStraight;
+  if (way_size == 1 && k.s - behind >= k.from_s && k.s + ahead <= k.to_s) {
+    k.kind = risk::PathKind::kStraight;
     return;
   }
+  const TopologyLane& here = topology_.lane(k.lane);
   const TopologyLane* before = k.s < behind ? lane_before(k) : nullptr;
-  k.path_begin = points_.size();
+  const std::size_t path_begin = points_.size();
   bool straight = true;
   risk::Vec2 first_dir = risk::Vec2::Zero();
   auto add = [&](const risk::Vec2& q) {
-    if (points_.size() > k.path_begin) {
+    if (points_.size() > path_begin) {
       const risk::Vec2 d = q - points_.back();
       const double l = d.norm();
       if (l < 1e-6) return;
-      if (points_.size() == k.path_begin + 1) first_dir = d / l;
+      if (points_.size() == path_begin + 1) first_dir = d / l;
       straight = straight && std::abs(risk::cross(first_dir, d / l)) < kStraightSine &&
                  first_dir.dot(d) > 0;
       arclength_.push_back(arclength_.back() + l);
@@ -188,7 +210,7 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   if (before != nullptr) add_lane(*before, std::max(0.0, before->length() - (behind - k.s)), inf);
-  const double here_at = points_.size() > k.path_begin ? arclength_.back() : 0.0;
+  const double here_at = points_.size() > path_begin ? arclength_.back() : 0.0;
   const double here_from = before != nullptr ? 0.0 : std::max(0.0, k.s - behind);
   const double front = here_at + k.s - here_from;
   const double until = front + ahead;
@@ -196,30 +218,30 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
   for (std::size_t w = 1; w < way_size && more; ++w) {
     more = add_lane(topology_.lane(way[w]), 0.0, until);
   }
-  k.path_end = points_.size();
-  const std::size_t n = k.path_end - k.path_begin;
+  const std::size_t n = points_.size() - path_begin;
   auto drop_path = [&] {
-    points_.resize(k.path_begin);
-    arclength_.resize(k.path_begin);
-    k.path_end = k.path_begin;
+    points_.resize(path_begin);
+    arclength_.resize(path_begin);
   };
   if (n < 2 || straight) {
     drop_path();
-    k.prediction.kind = n < 2 ? risk::PathKind::kYawRate : risk::PathKind::kStraight;
+    k.kind = n < 2 ? risk::PathKind::kYawRate : risk::PathKind::kStraight;
     return;
   }
   // SUMO draws the vehicle along the chord from its rear point to its front point on the
   // line: a heading far from that one means it is not following the line (yet).
-  const risk::RoadPath path{{points_.data() + k.path_begin, n},
-                            {arclength_.data() + k.path_begin, n}, front};
+  const risk::RoadPath path{{points_.data() + path_begin, n},
+                            {arclength_.data() + path_begin, n}, front};
   const risk::Vec2& u = a.u;
   const risk::RoadPose now = risk::pose_on_path(path, front, a.length);
   if (u.dot(now.u) <= 0 || std::abs(risk::cross(u, now.u)) > kMaxHeadingSine) {
     drop_path();
     return;
   }
-  k.prediction.kind = risk::PathKind::kAlong;
-  k.prediction.path.front = front;
+  k.kind = risk::PathKind::kAlong;
+  k.front = front;
+  k.path_begin = static_cast<std::uint32_t>(path_begin);
+  k.path_end = static_cast<std::uint32_t>(points_.size());
 }
 
 void RoadContext::update(double t, std::span<const SumoAgent> agents,
@@ -227,7 +249,6 @@ void RoadContext::update(double t, std::span<const SumoAgent> agents,
   ++step_;
   points_.clear();
   arclength_.clear();
-  along_.clear();
   // Tracks are read in snapshot order, not memory order, and SUMO's step has evicted them and
   // the lane lines they point into: ask for a track a few agents ahead, and for the piece of
   // line it is on once the track has arrived.
@@ -243,16 +264,15 @@ void RoadContext::update(double t, std::span<const SumoAgent> agents,
     const auto h = static_cast<std::size_t>(snapshots[i].handle);
     if (h >= tracks_.size()) tracks_.resize(h + 1);
     Track& k = tracks_[h];
-    if (k.step + 1 != step_ || k.id != a.id) {
+    if (k.step + 1 != step_) {
       k = Track{};
-      k.id = a.id;
       k.person = a.person;
     }
     if (k.person) {
       ++lookups_;
       k.lane = topology_.lane_index(libsumo::Person::getLaneID(a.id));
       k.reach_size = 0;
-      k.prediction = {};
+      k.kind = risk::PathKind::kYawRate;
       if (k.lane >= 0) {
         const std::vector<int>& reach = topology_.lane(k.lane).person_reach;
         if (reach.size() <= kMaxLanes) {
@@ -264,27 +284,19 @@ void RoadContext::update(double t, std::span<const SumoAgent> agents,
       const risk::Vec2 front = front_of(a);
       bool fresh = k.lane < 0;
       if (!fresh) {
-        k.s += a.state.speed * (t - k.t);
-        const TopologyLane& lane = topology_.lane(k.lane);
-        fresh = k.s > lane.length() || k.s < 0;
+        k.s += a.state.speed * (t - last_t_);
+        fresh = k.s > k.lane_length || k.s < 0;
         if (!fresh) {
           locate(k, front, false);
-          fresh = offset_ > 0.5 * lane.width + kLateralSlack;
+          fresh = offset_ > 0.5 * k.lane_width + kLateralSlack;
         }
       }
       if (fresh) refresh(k, a, front);
       gather(k, a);
-      if (k.prediction.kind == risk::PathKind::kAlong) along_.push_back(h);
     }
     k.step = step_;
-    k.t = t;
   }
-  // The points are in place: point the paths at them.
-  for (const std::size_t h : along_) {
-    Track& k = tracks_[h];
-    k.prediction.path.points = {points_.data() + k.path_begin, k.path_end - k.path_begin};
-    k.prediction.path.arclength = {arclength_.data() + k.path_begin, k.path_end - k.path_begin};
-  }
+  last_t_ = t;
 }
 
 void RoadContext::prefetch_track(int handle) const {
@@ -296,7 +308,7 @@ void RoadContext::prefetch_track(int handle) const {
 
 void RoadContext::prefetch_line(int handle) const {
   const auto h = static_cast<std::size_t>(handle);
-  if (h >= tracks_.size() || tracks_[h].lane < 0) return;
+  if (h >= tracks_.size() || tracks_[h].lane < 0 || tracks_[h].single) return;
   const TopologyLane& lane = topology_.lane(tracks_[h].lane);
   if (lane.shape.size() < 2) return;
   // locate() reads the points around its segment: from the one before to two after.
@@ -317,7 +329,14 @@ bool RoadContext::may_meet(int a, int b) const {
 }
 
 risk::PathPrediction RoadContext::prediction(int handle) const {
-  return tracks_[static_cast<std::size_t>(handle)].prediction;
+  const Track& k = tracks_[static_cast<std::size_t>(handle)];
+  risk::PathPrediction p;
+  p.kind = k.kind;
+  if (k.kind == risk::PathKind::kAlong) {
+    const std::size_t n = k.path_end - k.path_begin;
+    p.path = {{points_.data() + k.path_begin, n}, {arclength_.data() + k.path_begin, n}, k.front};
+  }
+  return p;
 }
 
 namespace {

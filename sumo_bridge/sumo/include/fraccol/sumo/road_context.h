@@ -30,7 +30,9 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
   /// `span`: how far ahead the detector predicts [s] (its last sample time).
   RoadContext(const LaneTopology& topology, double span);
 
-  /// After TrajectoryStore::record: `agents[i]` has the handle `snapshots[i].handle`.
+  /// After TrajectoryStore::record: `agents[i]` has the handle `snapshots[i].handle`. A
+  /// handle present at the previous update is the same agent (the store binds a handle to its
+  /// agent until long after it left), so a track is kept by its handle alone.
   void update(double t, std::span<const SumoAgent> agents,
               std::span<const risk::AgentSnapshot> snapshots);
 
@@ -53,21 +55,29 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
  private:
   static constexpr std::size_t kMaxLanes = 12;
   static constexpr std::size_t kMaxWay = 7;  // its lane and at most 6 ahead
-  // What every step reads comes first (one cache line), what a refresh reads after it.
+  // What every step reads comes first: a vehicle mid-way along its lane's segment reads and
+  // writes the first two cache lines and nothing of its lane; a refresh reads the rest.
   struct alignas(64) Track {
     std::uint64_t step = 0;  // the last step it was updated at
-    double t = 0;
     double s = 0;            // front's arclength on the lane's centre line [m]
     int lane = -1;           // lane index, −1 unknown
     int previous = -1;       // the lane before, while the rear may still be on it
     std::uint32_t segment = 0;  // segment of the centre line holding s
     int route_index = -1;
     std::uint32_t reach_size = 0;
+    risk::PathKind kind = risk::PathKind::kYawRate;  // how the detector predicts it
     bool person = false;
+    // The lane's segment `segment` (its end points and their arclengths), its length and
+    // width, copied from the topology whenever the lane is read: on a lane whose line is one
+    // segment, tracking needs nothing else of it.
+    bool single = false;  // the lane's line is one segment
+    risk::Vec2 from = risk::Vec2::Zero();
+    risk::Vec2 to = risk::Vec2::Zero();
+    double from_s = 0, to_s = 0;
+    double lane_length = 0, lane_width = 0;
     std::array<int, kMaxLanes> reach{};
-    risk::PathPrediction prediction;
-    std::size_t path_begin = 0, path_end = 0;  // its points in points_ (kAlong)
-    std::string id;
+    double front = 0;  // its front's arclength on its path (kAlong) [m]
+    std::uint32_t path_begin = 0, path_end = 0;  // its path's points in points_ (kAlong)
     std::vector<int> route;  // edge indices
   };
 
@@ -75,6 +85,7 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
   void prefetch_line(int handle) const;
   void refresh(Track& k, const SumoAgent& a, const risk::Vec2& front);
   void locate(Track& k, const risk::Vec2& front, bool anywhere);
+  void copy_segment(Track& k, const TopologyLane& lane) const;
   int next_lane(Track& k, int lane, int route_index);
   void gather(Track& k, const SumoAgent& a);
   const TopologyLane* lane_before(const Track& k) const;
@@ -84,8 +95,8 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
   std::uint64_t step_ = 0;
   std::uint64_t lookups_ = 0;
   double offset_ = 0;  // distance of the last located front from its lane's line [m]
+  double last_t_ = 0;  // the previous update's time [s]
   std::vector<Track> tracks_;  // by handle
-  std::vector<std::size_t> along_;  // handles of this step's tracks predicted along a path
   std::vector<risk::Vec2> points_;
   std::vector<double> arclength_;
 };
