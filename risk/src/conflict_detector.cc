@@ -230,12 +230,14 @@ TimeInterval overlap_times(const Motion& a, const Motion& b, double margin, doub
 }
 
 // One agent in one cell, with what the pair test needs so that it reads no other memory.
+// One cell an agent's box touches; 16 bytes, so that the table of a step stays small (its
+// box is read from the agent's, which the cache holds).
 struct CellEntry {
-  Aabb box;
-  std::int32_t ix, iy;    // the cell
-  std::int32_t ix0, iy0;  // the lower-left cell the agent's box touches
+  std::int32_t ix, iy;  // the cell
   std::uint32_t agent;
-  std::uint32_t bucket;
+  // Bit 0: the cell is in the lowest column the agent's box touches; bit 1: in its lowest row.
+  std::uint32_t lowest : 2;
+  std::uint32_t bucket : 30;
 };
 
 std::uint32_t cell_hash(std::int32_t ix, std::int32_t iy) {
@@ -479,11 +481,14 @@ void ConflictDetector::Impl::find_candidates() {
       continue;
     }
     for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
-      for (std::int32_t iy = iy0; iy <= iy1; ++iy) entries.push_back({b, ix, iy, ix0, iy0, i, 0});
+      for (std::int32_t iy = iy0; iy <= iy1; ++iy) {
+        entries.push_back({ix, iy, i, (ix == ix0 ? 1u : 0u) | (iy == iy0 ? 2u : 0u), 0});
+      }
     }
   }
 
   const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(16, 2 * entries.size()));
+  assert(buckets < (std::size_t{1} << 30) && "a bucket index fits its 30 bits");
   const auto mask = static_cast<std::uint32_t>(buckets - 1);
   bucket_start.assign(buckets + 1, 0);
   for (CellEntry& e : entries) {
@@ -498,6 +503,7 @@ void ConflictDetector::Impl::find_candidates() {
   // Every pair in a bucket is written and kept only if reported: the outcomes are
   // unpredictable, a branch per pair would cost more than the tests (hence also & for &&).
   const CellEntry* table = sorted.data();
+  const Aabb* boxes = aabbs.data();
   std::size_t n = 0;
   for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
     const std::uint32_t end = bucket_start[bucket + 1];
@@ -505,12 +511,14 @@ void ConflictDetector::Impl::find_candidates() {
       if (n + (end - p) > candidates.size()) candidates.resize(2 * (n + (end - p)));
       std::pair<std::uint32_t, std::uint32_t>* out = candidates.data();
       const CellEntry& e = table[p];
+      const Aabb& box = boxes[e.agent];
       for (std::uint32_t q = p + 1; q < end; ++q) {
         const CellEntry& f = table[q];
         // The cell of the intersection's lower-left corner is the larger of the two
-        // lower-left cells, the floor being monotonic.
-        const bool report = (e.ix == f.ix) & (e.iy == f.iy) & overlap(e.box, f.box) &
-                            (std::max(e.ix0, f.ix0) == e.ix) & (std::max(e.iy0, f.iy0) == e.iy);
+        // lower-left cells, the floor being monotonic: the lowest column of one box and the
+        // lowest row of one.
+        const bool report = (e.ix == f.ix) & (e.iy == f.iy) & ((e.lowest | f.lowest) == 3) &
+                            overlap(box, boxes[f.agent]);
         out[n] = {e.agent, f.agent};
         n += report;
       }
