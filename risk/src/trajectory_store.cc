@@ -183,7 +183,18 @@ std::span<const AgentSnapshot> TrajectoryStore::record(double t,
   f.handles.clear();
   const Frame* previous = s.count > 1 ? &s.frame(s.count - 2) : nullptr;
   std::size_t hint = 0;
+  // The first read of an agent's History is otherwise a cache miss (the simulator's step has
+  // evicted it), most of the store's time: the agent a few observations ahead is most likely
+  // the one as far ahead in the previous frame (a stable order), so its History is fetched
+  // while this one is worked on.
+  constexpr std::size_t kAhead = 8;
   for (const AgentObservation& o : agents) {
+    if (previous != nullptr && hint + kAhead < previous->handles.size()) {
+      const auto* ahead = reinterpret_cast<const char*>(
+          &s.agents[static_cast<std::size_t>(previous->handles[hint + kAhead])]);
+      __builtin_prefetch(ahead);
+      __builtin_prefetch(ahead + sizeof(History) - 1);
+    }
     const int h = s.handle_of(o, previous, hint);
     History& a = s.agents[static_cast<std::size_t>(h)];
     assert(a.last_step != s.step && "an id appears twice in one step");
