@@ -264,7 +264,7 @@ void RoadContext::update(double t, std::span<const SumoAgent> agents,
     const auto h = static_cast<std::size_t>(snapshots[i].handle);
     if (h >= tracks_.size()) tracks_.resize(h + 1);
     Track& k = tracks_[h];
-    if (k.step + 1 != step_) {
+    if (k.step + 1 != step_) {  // not present at the previous step: a new agent
       k = Track{};
       k.person = a.person;
     }

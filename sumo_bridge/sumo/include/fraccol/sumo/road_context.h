@@ -12,6 +12,7 @@
 // step. An agent on no known lane may meet anyone and is predicted at its yaw rate.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -58,7 +59,8 @@ class RoadContext final : public risk::PairFilter, public risk::PathSource {
   // What every step reads comes first: a vehicle mid-way along its lane's segment reads and
   // writes the first two cache lines and nothing of its lane; a refresh reads the rest.
   struct alignas(64) Track {
-    std::uint64_t step = 0;  // the last step it was updated at
+    // The last step it was updated at; a new track was never (no step is its successor).
+    std::uint64_t step = std::numeric_limits<std::uint64_t>::max() - 1;
     double s = 0;            // front's arclength on the lane's centre line [m]
     int lane = -1;           // lane index, −1 unknown
     int previous = -1;       // the lane before, while the rear may still be on it
