@@ -81,6 +81,21 @@ TEST(LaneTopology, RelatesSameEdgeConsecutiveAndFoeLanesOnly) {
   EXPECT_EQ(t.lane_index(""), -1);
 }
 
+TEST(LaneTopology, PackedTablesHoldEachLanesLengthKindAndLinks) {
+  const LaneTopology t = junction();
+  for (int i = 0; i < static_cast<int>(t.lane_count()); ++i) {
+    const TopologyLane& l = t.lane(i);
+    EXPECT_EQ(t.length(i), l.length()) << l.id;
+    EXPECT_EQ(t.kind(i), l.kind) << l.id;
+    ASSERT_EQ(t.links(i).size(), l.links.size()) << l.id;
+    for (std::size_t k = 0; k < l.links.size(); ++k) {
+      EXPECT_EQ(t.links(i)[k].first, l.links[k].first) << l.id;
+      EXPECT_EQ(t.links(i)[k].target, l.links[k].target) << l.id;
+      EXPECT_EQ(t.links(i)[k].target_edge, l.links[k].target_edge) << l.id;
+    }
+  }
+}
+
 TEST(LaneTopology, ArclengthsFollowTheShapeAndDropRepeatedPoints) {
   const LaneTopology t({lane("a_0", "a", {{0, 0}, {3, 4}, {3, 4}, {3, 10}})});
   const TopologyLane& l = t.lane(0);

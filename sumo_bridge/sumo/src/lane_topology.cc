@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include <libsumo/libsumo.h>
@@ -115,6 +118,18 @@ LaneTopology::LaneTopology(std::vector<LaneRecord> records) {
     lanes_[i].related = std::move(related[i]);
     lanes_[i].person_reach = std::move(linked[i]);
   }
+  for (const TopologyLane& l : lanes_) {
+    constexpr std::size_t kMax = std::numeric_limits<std::uint16_t>::max();
+    if (l.links.size() > kMax || l.related.size() > kMax) {
+      throw std::length_error("lane '" + l.id + "' has more than 65535 links or related lanes");
+    }
+    packed_.push_back({l.total_length, static_cast<std::uint32_t>(links_.size()),
+                       static_cast<std::uint32_t>(related_.size()),
+                       static_cast<std::uint16_t>(l.links.size()),
+                       static_cast<std::uint16_t>(l.related.size()), l.kind});
+    links_.insert(links_.end(), l.links.begin(), l.links.end());
+    related_.insert(related_.end(), l.related.begin(), l.related.end());
+  }
 }
 
 LaneTopology LaneTopology::from_simulation() {
@@ -146,7 +161,7 @@ int LaneTopology::edge_index(std::string_view id) const {
 }
 
 bool LaneTopology::related(int a, int b) const {
-  const std::vector<int>& r = lanes_[static_cast<std::size_t>(a)].related;
+  const std::span<const int> r = related_lanes(a);
   return std::binary_search(r.begin(), r.end(), b);
 }
 

@@ -123,12 +123,12 @@ void RoadContext::refresh(Track& k, const SumoAgent& a, const risk::Vec2& front)
 // lane the first link toward the route's next edge (`route_index` is that of `lane`'s
 // edge). Other links toward that edge are added to the vehicle's reach. −1 at the route's end.
 int RoadContext::next_lane(Track& k, int lane, int route_index) {
-  const TopologyLane& l = topology_.lane(lane);
-  if (l.kind != LaneKind::kNormal) return l.links.empty() ? -1 : l.links.front().first;
+  const std::span<const LaneLink> links = topology_.links(lane);
+  if (topology_.kind(lane) != LaneKind::kNormal) return links.empty() ? -1 : links.front().first;
   const std::size_t next = static_cast<std::size_t>(route_index) + 1;
   if (route_index < 0 || next >= k.route.size()) return -1;
   int chosen = -1;
-  for (const LaneLink& link : l.links) {
+  for (const LaneLink& link : links) {
     if (link.target_edge != k.route[next]) continue;
     if (chosen < 0) {
       chosen = link.first;
@@ -157,11 +157,10 @@ void RoadContext::gather(Track& k, const SumoAgent& a) {
     const int cur = way[way_size - 1];
     const int next = next_lane(k, cur, route_index);
     if (next < 0 || k.reach_size >= kMaxLanes) break;
-    const TopologyLane& n = topology_.lane(next);
-    if (topology_.lane(cur).kind == LaneKind::kNormal) ++route_index;
+    if (topology_.kind(cur) == LaneKind::kNormal) ++route_index;
     k.reach[k.reach_size++] = next;
     way[way_size++] = next;
-    remaining += n.length();
+    remaining += topology_.length(next);
   }
 
   // Prediction: along the line of `way`, from the lane before (where the rear may still be)

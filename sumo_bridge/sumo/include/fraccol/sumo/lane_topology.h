@@ -75,6 +75,15 @@ class LaneTopology {
   /// Index of an edge id; −1 when unknown.
   int edge_index(std::string_view id) const;
   const TopologyLane& lane(int index) const { return lanes_[static_cast<std::size_t>(index)]; }
+  /// lane(index).length(), .kind and .links, from tables packed for what reads them every
+  /// step (the walk along each vehicle's route, the pair filter): a cache line holds several
+  /// lanes' entries, where each TopologyLane spreads over several lines of its own.
+  double length(int index) const { return packed_[static_cast<std::size_t>(index)].length; }
+  LaneKind kind(int index) const { return packed_[static_cast<std::size_t>(index)].kind; }
+  std::span<const LaneLink> links(int index) const {
+    const Packed& p = packed_[static_cast<std::size_t>(index)];
+    return {links_.data() + p.first_link, p.links};
+  }
   std::size_t lane_count() const { return lanes_.size(); }
   /// Whether agents on lanes a and b can meet (symmetric; a lane is related to itself).
   bool related(int a, int b) const;
@@ -86,7 +95,21 @@ class LaneTopology {
     using is_transparent = void;
     std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
+  struct Packed {
+    double length;
+    std::uint32_t first_link, first_related;  // into links_, related_
+    std::uint16_t links, related;
+    LaneKind kind;
+  };
+  std::span<const int> related_lanes(int index) const {
+    const Packed& p = packed_[static_cast<std::size_t>(index)];
+    return {related_.data() + p.first_related, p.related};
+  }
+
   std::vector<TopologyLane> lanes_;
+  std::vector<Packed> packed_;     // by lane
+  std::vector<LaneLink> links_;    // every lane's links, lane after lane
+  std::vector<int> related_;       // every lane's related lanes, lane after lane
   std::unordered_map<std::string, int, Hash, std::equal_to<>> lane_ids_;
   std::unordered_map<std::string, int, Hash, std::equal_to<>> edge_ids_;
 };
