@@ -53,30 +53,74 @@ std::ifstream open_input(const std::filesystem::path& file, const std::string& n
 
 Reader::Reader(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
 
+namespace {
+
+// What the reader asks of the stream at a time, beyond the longest line it holds.
+constexpr std::size_t kReadBlock = std::size_t{1} << 16;
+constexpr std::size_t kBufferBytes = kMaxLineBytes + 1 + kReadBlock;
+
+}  // namespace
+
 bool Reader::read_physical_line() {
-  // istream::getline with a bound: a file without line ends (a binary file, /dev/zero) is an
-  // error after kMaxLineBytes, not a string that grows until memory runs out. It stores at
-  // most kMaxLineBytes characters and fails when the line goes on past them.
-  if (!buffer_) buffer_ = std::make_unique_for_overwrite<char[]>(kMaxLineBytes + 1);
-  in_.getline(buffer_.get(), static_cast<std::streamsize>(kMaxLineBytes + 1));
-  const auto got = static_cast<std::size_t>(in_.gcount());
-  if (got == 0) return false;  // end of input (an empty line still extracts its line end)
+  // The stream is read in blocks and a line found in them with memchr; what a line may hold
+  // is bounded, so that a file without line ends (a binary file, /dev/zero) is an error after
+  // kMaxLineBytes, not a buffer that grows until memory runs out — the rule istream::getline
+  // with that bound applied before: a line of at most kMaxLineBytes characters, then its
+  // '\n' or the end of the input.
+  if (!buffer_) buffer_ = std::make_unique_for_overwrite<char[]>(kBufferBytes);
+  char* const buffer = buffer_.get();
+  std::size_t size = 0;  // of the line at begin_, without its '\n'
+  for (;;) {
+    const std::size_t unread = end_ - begin_;
+    if (const void* newline = std::memchr(buffer + begin_, '\n', unread)) {
+      size = static_cast<std::size_t>(static_cast<const char*>(newline) - (buffer + begin_));
+      break;
+    }
+    if (unread > kMaxLineBytes || (at_end_ && unread > 0)) {
+      size = unread;
+      break;
+    }
+    if (at_end_) return false;
+    std::memmove(buffer, buffer + begin_, unread);
+    begin_ = 0;
+    end_ = unread;
+    const std::streamsize got =
+        in_.rdbuf()->sgetn(buffer + end_, static_cast<std::streamsize>(kBufferBytes - end_));
+    if (got > 0) {
+      end_ += static_cast<std::size_t>(got);
+    } else {
+      at_end_ = true;
+    }
+  }
   ++line_;
-  if (in_.fail()) {
+  if (size > kMaxLineBytes) {
     throw InputError(file_, line_, "",
                      "line longer than " + std::to_string(kMaxLineBytes) +
                          " bytes (is this a CSV file?)");
   }
-  text_ = std::string_view(buffer_.get(), in_.eof() ? got : got - 1);  // without its '\n'
+  text_ = std::string_view(buffer + begin_, size);
+  begin_ = std::min(end_, begin_ + size + 1);  // past its '\n', where it has one
   if (text_.ends_with('\r')) text_.remove_suffix(1);
   if (line_ == 1 && text_.starts_with(kUtf8Bom)) text_.remove_prefix(kUtf8Bom.size());
   return true;
 }
 
 bool Reader::next(Record& record) {
+  std::string_view text;
+  if (!next_line(text)) return false;
+  split(record);
+  return true;
+}
+
+bool Reader::next_line(std::string_view& text) {
   do {
     if (!read_physical_line()) return false;
   } while (text_.empty());
+  text = text_;
+  return true;
+}
+
+void Reader::split(Record& record) {
   record.line = line_;
   // Without quotes the cells are the runs between commas, viewed where they are; a line with
   // a quote anywhere is split by split_quoted (whose count check and message are the same,
@@ -101,7 +145,7 @@ bool Reader::next(Record& record) {
       std::memcpy(&word, line + i, 8);
       if (bytes_equal(word, '"') != 0) {
         split_quoted(record);
-        return true;
+        return;
       }
       for (std::uint64_t commas = bytes_equal(word, ','); commas != 0; commas &= commas - 1) {
         comma_at(i + static_cast<std::size_t>(std::countr_zero(commas)) / 8);
@@ -111,12 +155,11 @@ bool Reader::next(Record& record) {
   for (; i < size; ++i) {
     if (line[i] == '"') {
       split_quoted(record);
-      return true;
+      return;
     }
     if (line[i] == ',') comma_at(i);
   }
   record.cells.emplace_back(line + cell, size - cell);
-  return true;
 }
 
 void Reader::split_quoted(Record& record) {
@@ -221,42 +264,90 @@ Header read_header(Reader& reader, std::span<const Column> columns,
 
 namespace {
 
+constexpr std::uint64_t kZeros = 0x3030303030303030ULL;  // eight '0' characters
+
+// The value of eight decimal digits d[0..7] held as byte values 0..9 in `d`, d[0] (the most
+// significant) in the lowest byte: pairs, then quadruples, then the whole (Lemire's method,
+// as in fast_float's parse_eight_digits_unrolled).
+std::uint32_t eight_digits(std::uint64_t d) {
+  constexpr std::uint64_t kMask = 0x000000FF000000FFULL;
+  constexpr std::uint64_t kMul1 = 100 + (1000000ULL << 32);
+  constexpr std::uint64_t kMul2 = 1 + (10000ULL << 32);
+  d = d * 10 + (d >> 8);
+  return static_cast<std::uint32_t>(((d & kMask) * kMul1 + ((d >> 16) & kMask) * kMul2) >> 32);
+}
+
+// The digits from p on appended to m (m·10^n + their value); returns where they stop. Eight
+// bytes at a time while eight are left, the run of leading digits found without a branch
+// per digit (whose count would be mispredicted cell by cell). Past 19 digits m wraps; the
+// caller rejects those by count. Inlined: its constants then stay in registers across both
+// calls in plain_decimal.
+[[gnu::always_inline]] inline const char* append_digits(const char* p, const char* end,
+                                                        std::uint64_t& m) {
+  static constexpr std::array<std::uint64_t, 9> kScale = {
+      1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  if constexpr (std::endian::native == std::endian::little) {
+    while (end - p >= 8) {
+      std::uint64_t word;
+      std::memcpy(&word, p, 8);
+      // A byte's high bit is set where it is below '0' or above '9'; the lowest such byte is
+      // exact (no carry or borrow reaches it from the digit bytes below), which is all that
+      // counts.
+      const std::uint64_t non_digit =
+          ((word + 0x4646464646464646ULL) | (word - kZeros)) & 0x8080808080808080ULL;
+      const int n = std::countr_zero(non_digit) / 8;  // leading digits, 0 … 8
+      if (n == 0) return p;
+      // The n digits moved to the top: as eight digits, n of them after leading zeros.
+      m = m * kScale[static_cast<std::size_t>(n)] + eight_digits((word - kZeros) << (64 - 8 * n));
+      p += n;
+      if (n < 8) return p;
+    }
+  }
+  for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+    m = 10 * m + static_cast<std::uint64_t>(*p - '0');
+  }
+  return p;
+}
+
+}  // namespace
+
 // The plain decimals that most cells hold, -?d+(.d+)?, read exactly when their digits form
 // an integer m ≤ 2^53 and there are at most 22 fraction digits f: m and 10^f are exact
 // doubles, so the one division m / 10^f is correctly rounded, which is what from_chars
-// returns. Anything else returns false for from_chars.
-bool plain_decimal(std::string_view cell, double& value) {
+// returns. Anything else returns nullptr, for from_chars.
+const char* plain_decimal(const char* p, const char* const end, double& value) {
   static constexpr std::array<double, 23> kPow10 = {
       1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const char* p = cell.data();
-  const char* const end = p + cell.size();
   const bool negative = p != end && *p == '-';
   if (negative) ++p;
   const char* const first = p;
   std::uint64_t m = 0;
-  const auto digits = [&] {
-    for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
-      m = 10 * m + static_cast<std::uint64_t>(*p - '0');
-    }
-  };
-  digits();
-  if (p == first) return false;
+  p = append_digits(p, end, m);
+  if (p == first) return nullptr;
+  std::size_t digits = static_cast<std::size_t>(p - first);
   std::size_t fraction = 0;
-  if (p != end) {
-    if (*p != '.') return false;
+  if (p != end && *p == '.') {
     const char* const point = p++;
-    digits();
+    p = append_digits(p, end, m);
     fraction = static_cast<std::size_t>(p - point - 1);
-    if (p != end || fraction == 0) return false;
+    if (fraction == 0) return nullptr;
+    digits += fraction;
   }
   // At most 19 digits cannot overflow m; more (or m > 2^53) go to from_chars.
-  if (p - first - (fraction > 0) > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) {
-    return false;
-  }
+  if (digits > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
   const double magnitude = static_cast<double>(m) / kPow10[fraction];
   value = negative ? -magnitude : magnitude;
-  return true;
+  return p;
+}
+
+namespace {
+
+// The whole cell is a plain decimal.
+bool whole_plain_decimal(std::string_view cell, double& value) {
+  const char* const end = cell.data() + cell.size();
+  const char* const stop = plain_decimal(cell.data(), end, value);
+  return stop != nullptr && stop == end;
 }
 
 }  // namespace
@@ -264,7 +355,7 @@ bool plain_decimal(std::string_view cell, double& value) {
 ParsedNumber parse_number(std::string_view cell) {
   if (cell.empty()) return {0, "value is empty; a number is required"};
   double value = 0;
-  if (plain_decimal(cell, value)) return {value, ""};
+  if (whole_plain_decimal(cell, value)) return {value, ""};
   const char* end = cell.data() + cell.size();
   const auto [ptr, ec] = std::from_chars(cell.data(), end, value);
   if (ec == std::errc::result_out_of_range) {
@@ -320,7 +411,7 @@ std::optional<std::string_view> Row::optional_text(std::size_t column) const {
 
 double Row::number(std::size_t column) const {
   const std::string_view cell = text(column);
-  if (double value = 0; plain_decimal(cell, value)) return value;  // parse_number's first step
+  if (double value = 0; whole_plain_decimal(cell, value)) return value;  // parse_number's first step
   ParsedNumber parsed = parse_number(cell);
   if (!parsed.problem.empty()) fail(column, parsed.problem);
   return parsed.value;

@@ -1,6 +1,10 @@
 #include "fraccol/risk/scene_reader.h"
 
+#include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <unordered_map>
 #include <string_view>
@@ -102,6 +106,158 @@ void parse_scene_row(const csv::Row& row, SceneRow& out) {
   if (row.optional_text(kMass)) out.mass = plausible(row, kMass, kPlausibleMass);
 }
 
+// How many bytes a and b have in common at their start, and at their end; eight at a time.
+std::size_t common_prefix(std::string_view a, std::string_view b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t x, y;
+      std::memcpy(&x, a.data() + i, 8);
+      std::memcpy(&y, b.data() + i, 8);
+      if (x != y) return i + static_cast<std::size_t>(std::countr_zero(x ^ y)) / 8;
+    }
+  }
+  while (i < n && a[i] == b[i]) ++i;
+  return i;
+}
+
+std::size_t common_suffix(std::string_view a, std::string_view b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t x, y;
+      std::memcpy(&x, a.data() + a.size() - i - 8, 8);
+      std::memcpy(&y, b.data() + b.size() - i - 8, 8);
+      if (x != y) return i + static_cast<std::size_t>(std::countl_zero(x ^ y)) / 8;
+    }
+  }
+  while (i < n && a[a.size() - 1 - i] == b[b.size() - 1 - i]) ++i;
+  return i;
+}
+
+// parse_scene_row's result for the rows of the common shape — no quotes, one cell per
+// column, every number a plain decimal (csv::plain_decimal) in its range, the type known —
+// read in one pass over the line without splitting it first; any other row is left to
+// parse_scene_row (with its errors), so that both give the same for every row.
+//
+// Most of a row is its predecessor's: an agent's ids, type and dimensions always, its
+// heading and speed on a straight road at constant speed, its position while it stands. A
+// cell's value and its checks depend on its text alone, so the cells that lie, with their
+// comma, in the bytes the line shares with the previous one at its start or at its end keep
+// the previous row's values unread; only the cells between are read.
+class PlainRowReader {
+ public:
+  /// `cell_column`: the column of each cell in file order.
+  explicit PlainRowReader(std::vector<SceneColumn> cell_column)
+      : cell_column_(std::move(cell_column)), cell_end_(cell_column_.size()),
+        previous_end_(cell_column_.size()) {}
+
+  /// Reads `line` into `out`, which holds the row read before it (by read or by
+  /// parse_scene_row); false, with `out` to be read again, for a row of another shape.
+  bool read(std::string_view line, SceneRow& out) {
+    const std::size_t cells = cell_column_.size();
+    // Cells [first, stop) are read, from byte `from` to byte `until` (the comma before cell
+    // `stop`, or the line's end); the others are the previous row's, at the same place from
+    // the line's start (those before) or its end (those after).
+    std::size_t first = 0, stop = cells, from = 0, until = line.size();
+    if (std::exchange(previous_valid_, false)) {
+      const std::string_view previous = previous_line_;
+      const std::size_t prefix = common_prefix(line, previous);
+      const std::size_t suffix = common_suffix(line, previous);
+      // A cell before is shared with the comma after it, one after with the comma before it.
+      while (first < cells - 1 && previous_end_[first] < prefix) ++first;
+      stop = std::max<std::size_t>(first, 1);
+      while (stop < cells && previous.size() - previous_end_[stop - 1] > suffix) ++stop;
+      from = first == 0 ? 0 : previous_end_[first - 1] + 1;
+      if (stop < cells) until = line.size() - (previous.size() - previous_end_[stop - 1]);
+      for (std::size_t c = 0; c < first; ++c) cell_end_[c] = previous_end_[c];
+      for (std::size_t c = stop; c < cells; ++c) {
+        cell_end_[c] = previous_end_[c] + line.size() - previous.size();  // modulo 2^64
+      }
+      // A row of as many cells as the previous one has the shared cells where they were and
+      // the others between them, after `from` and before `until`; a line that leaves them
+      // no room has some other number of cells.
+      if (first == stop) return from == until + 1 && keep(line);
+      if (until < from) return false;
+    }
+    if (std::memchr(line.data() + from, '"', until - from) != nullptr) return false;
+    const char* const begin = line.data();
+    const char* const end = begin + until;
+    const char* p = begin + from;
+    for (std::size_t cell = first; cell < stop; ++cell) {
+      const char* const cell_stop = read_cell(cell_column_[cell], p, end, out);
+      if (cell_stop == nullptr) return false;
+      cell_end_[cell] = static_cast<std::size_t>(cell_stop - begin);
+      // The cell ends where its value does: at a comma, or where the read part ends.
+      if (cell + 1 == stop) {
+        if (cell_stop != end) return false;
+      } else if (cell_stop == end || *cell_stop != ',') {
+        return false;
+      } else {
+        p = cell_stop + 1;
+      }
+    }
+    return keep(line);
+  }
+
+ private:
+  // `line` and its cells' ends become the previous row's.
+  bool keep(std::string_view line) {
+    previous_line_.assign(line);
+    std::swap(previous_end_, cell_end_);
+    previous_valid_ = true;
+    return true;
+  }
+
+  // Reads the cell of `column` at p (ending by `end`) into `out`: the end of its value,
+  // nullptr when it is not of the common shape.
+  static const char* read_cell(SceneColumn column, const char* p, const char* end, SceneRow& out) {
+    if (column == kSceneId || column == kAgentId || column == kAgentType) {
+      const void* comma = std::memchr(p, ',', static_cast<std::size_t>(end - p));
+      const char* const stop = comma ? static_cast<const char*>(comma) : end;
+      const std::string_view text(p, static_cast<std::size_t>(stop - p));
+      if (text.empty()) return nullptr;
+      if (column == kAgentType) {
+        const std::optional<AgentType> type = parse_agent_type(text);
+        if (!type) return nullptr;
+        out.type = *type;
+      } else {
+        (column == kSceneId ? out.scene_id : out.agent_id).assign(text);
+      }
+      return stop;
+    }
+    if (column == kMass && (p == end || *p == ',')) {  // an empty mass: none
+      out.mass.reset();
+      return p;
+    }
+    double value = 0;
+    const char* const stop = csv::plain_decimal(p, end, value);
+    if (stop == nullptr) return nullptr;
+    const auto in = [&](const PlausibleRange& range, double& field) {
+      field = value;
+      return value >= range.lo && value <= range.hi ? stop : nullptr;
+    };
+    switch (column) {
+      case kT: return in(kPlausibleTime, out.state.t);
+      case kX: return in(kPlausiblePosition, out.state.x);
+      case kY: return in(kPlausiblePosition, out.state.y);
+      case kHeading: return in(kPlausibleHeading, out.state.heading);
+      case kSpeed: return in(kPlausibleSpeed, out.state.speed);
+      case kLength: return in(kPlausibleLength, out.length);
+      case kWidth: return in(kPlausibleWidth, out.width);
+      default: return in(kPlausibleMass, out.mass.emplace());
+    }
+  }
+
+  std::vector<SceneColumn> cell_column_;
+  std::vector<std::size_t> cell_end_;      ///< where each cell of the line being read ends
+  std::string previous_line_;              ///< the last line read, while previous_valid_
+  std::vector<std::size_t> previous_end_;  ///< where each of its cells ends
+  bool previous_valid_ = false;
+};
+
 std::string mass_text(std::optional<double> mass) {
   return mass ? csv::format_number(*mass) : std::string("(empty cell)");
 }
@@ -116,14 +272,18 @@ struct AgentBuilder {
 // Accumulates the rows of one scene, checking each agent's rows against each other.
 class SceneBuilder {
  public:
-  SceneBuilder(std::string file, const SceneRow& first)
-      : file_(std::move(file)), id_(first.scene_id), first_line_(first.line) {}
+  // `samples_hint`: how many samples an agent may have (the previous scene's most), reserved
+  // so that a log's samples are not copied as they grow.
+  SceneBuilder(std::string file, const SceneRow& first, std::size_t samples_hint)
+      : file_(std::move(file)), id_(first.scene_id), first_line_(first.line),
+        samples_hint_(samples_hint) {}
 
   void add(const SceneRow& row) {
     AgentBuilder* agent = find(row.agent_id);
     if (agent == nullptr) {
       agents_.push_back({Trajectory{row.agent_id, row.type, row.length, row.width, row.mass, {}},
                          row.line, row.line});
+      agents_.back().trajectory.samples.reserve(samples_hint_);
       agents_.back().trajectory.samples.push_back(row.state);
       return;
     }
@@ -209,6 +369,7 @@ class SceneBuilder {
   std::string file_;
   std::string id_;
   std::size_t first_line_;
+  std::size_t samples_hint_;
   std::vector<AgentBuilder> agents_;
 };
 
@@ -334,17 +495,34 @@ struct SceneReader::Impl {
 
   // The next row parsed into `row`; false at end of input.
   bool read_row() {
-    if (!reader.next(record)) return false;
-    parse_scene_row(csv::Row(header, record), row);
+    std::string_view line;
+    if (!reader.next_line(line)) return false;
+    if (plain.read(line, row)) {
+      row.line = reader.line();
+    } else {
+      reader.split(record);
+      parse_scene_row(csv::Row(header, record), row);
+    }
     return true;
+  }
+
+  // The known column of each header cell, in file order.
+  std::vector<SceneColumn> columns_of_cells() const {
+    std::vector<SceneColumn> out(header.cells().size());
+    for (std::size_t c = 0; c < kSceneColumns.size(); ++c) {
+      if (header.has(c)) out[header.cell_of(c)] = static_cast<SceneColumn>(c);
+    }
+    return out;
   }
 
   std::ifstream stream;
   csv::Reader reader;
   csv::Header header;
+  PlainRowReader plain{columns_of_cells()};
   csv::Record record;  ///< reused for every row, as is `row`
   SceneRow row;
   bool pending = false;  ///< `row` is the first row of the next scene, already read
+  std::size_t samples_hint = 0;  ///< the previous scene's longest log (SceneBuilder)
   std::unordered_map<std::string, std::size_t> finished;  ///< scene id → its first line
 };
 
@@ -369,7 +547,7 @@ std::optional<Scene> SceneReader::next() {
                          " reappears after another scene; its first block started on line " +
                          std::to_string(it->second) + " and a scene's rows must be contiguous");
   }
-  SceneBuilder builder(name_, row);
+  SceneBuilder builder(name_, row, s.samples_hint);
   const std::size_t first_line = row.line;
   const std::string id = row.scene_id;
   do {
@@ -377,6 +555,7 @@ std::optional<Scene> SceneReader::next() {
     s.pending = s.read_row();
   } while (s.pending && row.scene_id == id);
   Scene scene = std::move(builder).finish();
+  s.samples_hint = std::max(scene.agents[0].samples.size(), scene.agents[1].samples.size());
   s.finished.emplace(id, first_line);
   return scene;
 }

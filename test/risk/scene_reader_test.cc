@@ -446,11 +446,11 @@ TEST(SceneReader, RejectsImplausibleTime) {
 
 // The reader's own path for plain decimals must give exactly what std::from_chars gives, on
 // every shape of cell: signs, leading zeros, 1-32 digits, 0-24 fraction digits (those past
-// its limits go to from_chars), and integers.
+// its limits go to from_chars), and integers; in mid-line (eight bytes read at a time) and
+// as the line's last cell (the bytes left one at a time).
 TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
   std::mt19937_64 rng(14);
   std::vector<std::string> cells;
-  std::string text = std::string(kHeader) + "\n";
   for (int i = 0; i < 20000; ++i) {
     const int int_digits = static_cast<int>(rng() % 9);  // |x| < 1e8 (plausible positions)
     const int frac_digits = static_cast<int>(rng() % 25);
@@ -461,18 +461,90 @@ TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
       for (int d = 0; d < frac_digits; ++d) cell += static_cast<char>('0' + rng() % 10);
     }
     cells.push_back(cell);
-    text += "s,a,passenger," + std::to_string(i) + "," + cell + ",0,0,0,4,2\n";
   }
-  text += "s,b,passenger,0,0,0,0,0,4,2\n";
-  const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
-  ASSERT_EQ(scenes.size(), 1u);
-  const std::vector<AgentState>& samples = scenes[0].agents[0].samples;
-  ASSERT_EQ(samples.size(), cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    double expected = 0;
-    std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), expected);
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(samples[i].x), std::bit_cast<std::uint64_t>(expected))
-        << cells[i];
+  for (const bool last : {false, true}) {
+    std::string text = last ? "scene_id,agent_id,agent_type,t,y,heading,speed,length,width,x\n"
+                            : std::string(kHeader) + "\n";
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      text += "s,a,passenger," + std::to_string(i) +
+              (last ? ",0,0,0,4,2," + cells[i] : "," + cells[i] + ",0,0,0,4,2") + "\n";
+    }
+    text += last ? "s,b,passenger,0,0,0,0,4,2,0\n" : "s,b,passenger,0,0,0,0,0,4,2\n";
+    const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
+    ASSERT_EQ(scenes.size(), 1u);
+    const std::vector<AgentState>& samples = scenes[0].agents[0].samples;
+    ASSERT_EQ(samples.size(), cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      double expected = 0;
+      std::from_chars(cells[i].data(), cells[i].data() + cells[i].size(), expected);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(samples[i].x), std::bit_cast<std::uint64_t>(expected))
+          << cells[i] << (last ? " (last cell)" : "");
+    }
+  }
+}
+
+// A row's cells that repeat the previous row's text keep its values unread (the reader's
+// own path); reading each cell quoted (RFC 4180's path, which reads every cell) must give
+// the same scenes, whichever cells repeat: ids, types, every number, an empty mass.
+TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
+  std::mt19937_64 rng(15);
+  const auto pick = [&](std::initializer_list<const char*> values) {
+    return std::string(*(values.begin() + static_cast<std::ptrdiff_t>(rng() % values.size())));
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (int scene = 0; scene < 40; ++scene) {
+    for (const char* agent : {"a", "bb"}) {
+      std::vector<std::string> row = {std::to_string(scene), agent, pick({"passenger", "bus"}),
+                                      "", "1.5", "-2", "0.25", "3", pick({"4", "4.5"}), "2", ""};
+      for (int t = 0; t < 30; ++t) {
+        row[3] = std::to_string(t);
+        row[3].append(pick({"", ".5"}));
+        for (std::size_t c : {4u, 5u, 6u, 7u}) {  // x, y, heading, speed: repeat or change
+          if (rng() % 2) row[c] = pick({"1.5", "15", "1.25", "-2", "-20.125", "0.25", "0", "3"});
+        }
+        if (t == 0) row[10] = pick({"", "1500", "1500.5"});
+        rows.push_back(row);
+      }
+    }
+  }
+  std::string plain = std::string(kHeader) + ",mass\n";
+  std::string quoted = plain;
+  for (const std::vector<std::string>& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c) {
+        plain += ',';
+        quoted += ',';
+      }
+      plain += row[c];
+      quoted.append(1, '"').append(row[c]).append(1, '"');
+    }
+    plain += "\n";
+    quoted += "\n";
+  }
+  const std::vector<Scene> a = read_all(write_file("plain.csv", plain));
+  const std::vector<Scene> b = read_all(write_file("quoted.csv", quoted));
+  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].first_line, b[i].first_line);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Trajectory& x = a[i].agents[k];
+      const Trajectory& y = b[i].agents[k];
+      EXPECT_EQ(x.id, y.id);
+      EXPECT_EQ(x.type, y.type);
+      EXPECT_EQ(x.length, y.length);
+      EXPECT_EQ(x.width, y.width);
+      EXPECT_EQ(x.mass, y.mass);
+      ASSERT_EQ(x.samples.size(), y.samples.size());
+      for (std::size_t j = 0; j < x.samples.size(); ++j) {
+        const AgentState& p = x.samples[j];
+        const AgentState& q = y.samples[j];
+        EXPECT_TRUE(p.t == q.t && p.x == q.x && p.y == q.y && p.heading == q.heading &&
+                    p.speed == q.speed)
+            << "scene " << a[i].id << " agent " << x.id << " sample " << j;
+      }
+    }
   }
 }
 
@@ -482,6 +554,17 @@ TEST(SceneReader, RejectsALineLongerThanOneMebibyte) {
   const fs::path file = write_file("SCENES.csv", std::string(kHeader) + "\n" +
                                                      std::string((1 << 20) + 10, '\0'));
   expect_error(error_of([&] { read_all(file); }), file, 2, "", {"line longer than 1048576 bytes"});
+}
+
+// The reader takes its input in blocks of 64 KiB; a line may run across several.
+TEST(SceneReader, ReadsALineLongerThanTheBlocksItIsReadIn) {
+  const std::string id(300000, 'x');
+  const std::vector<Scene> scenes = read_all(write_file(
+      "SCENES.csv",
+      lines(kHeader, {id + ",a,passenger,0,0,0,0,1,4,2", id + ",b,bus,0,9,0,0,1,12,2.5"})));
+  ASSERT_EQ(scenes.size(), 1u);
+  EXPECT_EQ(scenes[0].id, id);
+  EXPECT_EQ(scenes[0].agents[1].type, AgentType::kBus);
 }
 
 TEST(SceneReader, ReadsDevZeroToAnErrorInBoundedMemory) {

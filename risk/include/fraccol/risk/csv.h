@@ -45,6 +45,14 @@ class Reader {
   /// record), false at end of input; throws InputError on broken quoting (a stray quote in
   /// an unquoted cell, text after a closing quote, no closing quote).
   bool next(Record& record);
+  /// next() in two halves, for a reader with its own path for the common shape of its
+  /// records: the next non-blank physical line (without its line end; valid until the next
+  /// call), false at end of input; then, where that path does not take it, split() makes of
+  /// it the record next() would have returned (with its errors).
+  bool next_line(std::string_view& text);
+  void split(Record& record);
+  /// 1-based number of the physical line next_line() returned.
+  std::size_t line() const { return line_; }
   const std::string& file() const { return file_; }
 
  private:
@@ -55,9 +63,12 @@ class Reader {
 
   std::istream& in_;
   std::string file_;
-  std::size_t line_ = 0;                ///< physical lines consumed so far
-  std::unique_ptr<char[]> buffer_;      ///< kMaxLineBytes + 1 bytes: one physical line
-  std::string_view text_;               ///< the physical line being split, in buffer_
+  std::size_t line_ = 0;            ///< physical lines consumed so far
+  std::unique_ptr<char[]> buffer_;  ///< the input read ahead in blocks: at least one whole line
+  std::size_t begin_ = 0;           ///< buffer_[begin_, end_) is read but not yet consumed
+  std::size_t end_ = 0;
+  bool at_end_ = false;             ///< the stream has nothing more
+  std::string_view text_;           ///< the physical line being split, in buffer_
 };
 
 /// A column a reader knows; a reader lists its columns once and refers to them by index.
@@ -105,6 +116,12 @@ struct ParsedNumber {
   double value = 0;
   std::string problem;
 };
+
+/// The plain decimal -?d+(.d+)? at the start of [first, last), read exactly: its value into
+/// `value` and the end of its text returned; nullptr when the text there is not one, or has
+/// more digits than this fast path reads exactly (then parse_number decides). Whatever
+/// follows the number is the caller's: a cell ends at the returned pointer only if it does.
+const char* plain_decimal(const char* first, const char* last, double& value);
 
 /// The whole cell must be one finite decimal number (std::from_chars, general format): no
 /// surrounding blanks, no trailing characters, not empty, not nan/inf, not out of range.
