@@ -260,7 +260,7 @@ class TtcAtInstant {
   }
 
   TtcBand band() const {
-    if (overlap(0)) return TtcBand::kContact;
+    if (overlaps(0)) return TtcBand::kContact;
     const int steps = static_cast<int>(std::lround(kTtcHorizon / kTtcStep));
     // Candidate taus: those that may lie inside every face band widened by eps/2.
     double lo = 0, hi = kTtcHorizon + kTtcStep;
@@ -287,13 +287,8 @@ class TtcAtInstant {
     return TtcBand::kAbove;
   }
 
- private:
-  // boxes_overlap of the moved boxes, exactly as the stepping search tests it.
-  bool overlap(double tau) const {
-    return boxes_overlap(box_of(a_, sa_, ua_, tau), box_of(b_, sb_, ub_, tau));
-  }
-
-  // The same predicate, decided from the face bands where it is clear by eps/2.
+  // boxes_overlap of the boxes moved by tau, decided from the face bands where it is clear
+  // by eps/2 (at tau = 0: whether they overlap now).
   bool overlaps(double tau) const {
     double worst = -kInf;
     for (std::size_t k = 0; k < 4; ++k) {
@@ -302,6 +297,12 @@ class TtcAtInstant {
     if (worst >= eps_ / 2) return false;
     if (worst <= -eps_ / 2) return true;
     return overlap(tau);
+  }
+
+ private:
+  // boxes_overlap of the moved boxes, exactly as the stepping search tests it.
+  bool overlap(double tau) const {
+    return boxes_overlap(box_of(a_, sa_, ua_, tau), box_of(b_, sb_, ub_, tau));
   }
 
   TtcBand band_of_first_overlap(double tau) const {
@@ -313,7 +314,7 @@ class TtcAtInstant {
       double hi = tau;
       for (int j = 0; j < kBisections; ++j) {
         const double mid = (lo + hi) / 2;
-        (overlap(mid) ? hi : lo) = mid;
+        (overlaps(mid) ? hi : lo) = mid;
       }
       return hi < threshold;
     };
@@ -343,13 +344,17 @@ class PathLine {
         last_dir_(direction(x.samples.back().heading)) {
     // Points closer than this add no direction information and make segments degenerate.
     constexpr double kMinSpacing = 1e-3;  // [m]
+    points_.reserve(x.samples.size());
     for (const AgentState& s : x.samples) {
       const Vec2 p = position(s);
       if (points_.empty() || (p - points_.back()).norm() > kMinSpacing) points_.push_back(p);
     }
+    pieces_.reserve(points_.size());
     for (std::size_t i = 1; i < points_.size(); ++i) {
       const Vec2 seg = points_[i] - points_[i - 1];
-      pieces_.push_back({points_[i - 1], seg.normalized(), seg.norm()});
+      // Eigen's normalized() is seg / norm() where the norm is not 0, as here (> kMinSpacing).
+      const double length = seg.norm();
+      pieces_.push_back({points_[i - 1], seg / length, length});
     }
     measure_straightness();
     for (std::size_t b = 0; b < pieces_.size(); b += kBlock) {
@@ -426,12 +431,15 @@ class PathLine {
       line_error_ = std::max(line_error_, std::abs(cross(line_dir_, d)));
       span_ = std::max(span_, std::abs(d.x()) + std::abs(d.y()));
     }
+    // The largest squared error, rooted once: the square root is monotone.
+    double axis_error2 = 0;
     const auto along = [&](const Vec2& dir) {
-      axis_error_ = std::max(axis_error_, (dir - line_dir_).norm());
+      axis_error2 = std::max(axis_error2, (dir - line_dir_).squaredNorm());
       return dir.dot(line_dir_) > 0.5;
     };
     bool forward = along(first_dir_) && along(last_dir_);
     for (const Piece& piece : pieces_) forward = forward && along(piece.dir);
+    axis_error_ = std::sqrt(axis_error2);
     // A bent path gives bounds too wide to decide anything.
     constexpr double kMaxAxisError = 0.01;
     straight_ = forward && axis_error_ < kMaxAxisError;
@@ -507,6 +515,14 @@ bool corridor_within(const FramedBox& box, const PathLine& path, double width, d
 // ============================================================================================
 // The scene: both agents on one grid, with the TTC bands and the conflict window.
 
+// The turn of an agent around the conflict: the run of yaw rate above kTurnYawRateCue that holds
+// its fastest turning, and the heading change from its onset to kTurnCompletion after closest
+// approach (positive = left).
+struct Turn {
+  std::optional<std::size_t> onset;
+  double angle = 0;  // [rad]
+};
+
 struct Scene {
   std::array<const Trajectory*, 2> agent;
   std::array<PathLine, 2> path;
@@ -517,6 +533,9 @@ struct Scene {
   std::size_t window_begin = 0;    // t0 − kLookback
   std::optional<std::size_t> reaction_ttc;  // first TTC < kReactionTtc
   mutable std::array<std::vector<double>, 2> lateral_offset;  // see offsets_from_other_path
+  // Per agent, computed on first use: the rules ask for them several times.
+  mutable std::array<std::optional<Turn>, 2> turn;                            // turn_of
+  mutable std::array<std::optional<std::optional<std::size_t>>, 2> entry;  // corridor_entry
 
   const Trajectory& at(int i) const { return *agent[static_cast<std::size_t>(i)]; }
   const GridSeries& on_grid(int i) const { return series[static_cast<std::size_t>(i)]; }
@@ -537,12 +556,15 @@ struct Scene {
     }
     return offset;
   }
+  TtcAtInstant ttc_at(std::size_t k) const {
+    return TtcAtInstant(at(0), state(0, k), on_grid(0).u[k], at(1), state(1, k), on_grid(1).u[k]);
+  }
   TtcBand ttc_band(std::size_t k) const {
     if (!both_logged(k)) return TtcBand::kAbove;  // the TTC is infinite outside a log
-    return TtcAtInstant(at(0), state(0, k), on_grid(0).u[k], at(1), state(1, k),
-                        on_grid(1).u[k])
-        .band();
+    return ttc_at(k).band();
   }
+  // boxes_overlap(box(0, k), box(1, k)) where both are logged.
+  bool overlapping(std::size_t k) const { return both_logged(k) && ttc_at(k).overlaps(0); }
 };
 
 double centre_distance(const Scene& s, std::size_t k) {
@@ -567,7 +589,7 @@ std::size_t closest_approach(const Scene& s, std::size_t from) {
 Scene make_scene(const Trajectory& a, const Trajectory& b) {
   const Grid grid = make_grid(a, b);
   Scene s{{&a, &b}, {PathLine(a), PathLine(b)}, grid,
-          {grid_series(a, grid), grid_series(b, grid)}, 0, 0, 0, std::nullopt, {}};
+          {grid_series(a, grid), grid_series(b, grid)}, 0, 0, 0, std::nullopt, {}, {}, {}};
   // Onset: the first TTC below kOnsetTtc; the first below kReactionTtc comes no later.
   std::optional<std::size_t> onset;
   for (std::size_t k = 0; k < s.grid.size && !onset; ++k) {
@@ -578,10 +600,8 @@ Scene make_scene(const Trajectory& a, const Trajectory& b) {
   }
   s.onset = onset ? *onset : closest_approach(s, 0);
   // Contact: the TTC is 0 exactly when the boxes overlap now.
-  const auto overlapping = [&](std::size_t k) {
-    return s.both_logged(k) && boxes_overlap(s.box(0, k), s.box(1, k));
-  };
-  const auto contact = first_index(s.onset, s.last(), overlapping);
+  const auto contact =
+      first_index(s.onset, s.last(), [&](std::size_t k) { return s.overlapping(k); });
   s.close = contact ? *contact : closest_approach(s, s.onset);
   s.window_begin = s.grid.index_at(s.t(s.onset) - kLookback);
   return s;
@@ -601,27 +621,34 @@ double heading_gap(const Scene& s, std::size_t k) {
 // ============================================================================================
 // Features, one per cue
 
-// Heading of agent `who` over grid indices [k0, k1], unwrapped along the grid and relative
-// to its heading at k0 [rad].
-std::vector<double> unwrapped_heading(const Scene& s, int who, std::size_t k0, std::size_t k1) {
-  std::vector<double> heading{0};
+// Heading of `who` at each grid index of [k0, k1] to `visit`, unwrapped along the grid and
+// relative to its heading at k0 [rad]; returns the last.
+template <class Visit>
+double unwrapped_heading(const Scene& s, int who, std::size_t k0, std::size_t k1, Visit visit) {
+  double heading = 0;
+  visit(heading);
   for (std::size_t k = k0; k < k1; ++k) {
-    heading.push_back(heading.back() +
-                      wrap_angle(s.state(who, k + 1).heading - s.state(who, k).heading));
+    // (wrap_angle returns ±0 as it is, and the sum never becomes −0: skipping it is exact.)
+    const double change = s.state(who, k + 1).heading - s.state(who, k).heading;
+    if (change != 0) heading += wrap_angle(change);
+    visit(heading);
   }
   return heading;
 }
 
 // Heading change from k0 to k1, positive to the left [rad].
 double heading_change(const Scene& s, int who, std::size_t k0, std::size_t k1) {
-  return unwrapped_heading(s, who, k0, k1).back();
+  return unwrapped_heading(s, who, k0, k1, [](double) {});
 }
 
 // Range of the heading of `who` over the conflict window [rad].
 double heading_excursion(const Scene& s, int who) {
-  const std::vector<double> heading = unwrapped_heading(s, who, s.window_begin, s.close);
-  const auto [lo, hi] = std::minmax_element(heading.begin(), heading.end());
-  return *hi - *lo;
+  double lo = kInf, hi = -kInf;
+  unwrapped_heading(s, who, s.window_begin, s.close, [&](double h) {
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  });
+  return hi - lo;
 }
 
 // One lateral manoeuvre of `who` toward the other agent's path: the run of lateral speed
@@ -725,15 +752,7 @@ int closer_index(const Scene& s) {
   return closing_a >= closing_b ? 0 : 1;
 }
 
-// The turn of `who` around the conflict: the run of yaw rate above kTurnYawRateCue that holds
-// its fastest turning, and the heading change from its onset to kTurnCompletion after closest
-// approach (positive = left).
-struct Turn {
-  std::optional<std::size_t> onset;
-  double angle = 0;  // [rad]
-};
-
-Turn turn_of(const Scene& s, int who) {
+Turn compute_turn(const Scene& s, int who) {
   const std::size_t end = s.grid.index_at(s.t(s.close) + kTurnCompletion);
   const auto magnitude = [&](std::size_t k) { return std::abs(yaw_rate(s, who, k)); };
   const std::size_t peak = arg_max(s.window_begin, end, magnitude);
@@ -744,6 +763,12 @@ Turn turn_of(const Scene& s, int who) {
   const std::size_t onset =
       run_start(peak, [&](std::size_t k) { return sense * yaw_rate(s, who, k) > kTurnYawRateCue; });
   return {onset, heading_change(s, who, onset, end)};
+}
+
+Turn turn_of(const Scene& s, int who) {
+  std::optional<Turn>& turn = s.turn[static_cast<std::size_t>(who)];
+  if (!turn) turn = compute_turn(s, who);
+  return *turn;
 }
 
 // The agent that turned more.
@@ -787,9 +812,13 @@ bool corridor_within_at(const Scene& s, int who, std::size_t k, double margin) {
 
 // When the box of `who` enters the other's path corridor (the other's width along its path).
 std::optional<std::size_t> corridor_entry(const Scene& s, int who) {
-  return first_run(s, [&](std::size_t k) {
-    return s.logged(who, k) && corridor_within_at(s, who, k, 0);
-  });
+  std::optional<std::optional<std::size_t>>& entry = s.entry[static_cast<std::size_t>(who)];
+  if (!entry) {
+    entry = first_run(s, [&](std::size_t k) {
+      return s.logged(who, k) && corridor_within_at(s, who, k, 0);
+    });
+  }
+  return *entry;
 }
 
 // Initiator at a straight crossing: the agent that entered the other's path first (it cut

@@ -41,8 +41,15 @@ double slope_of_speed(const AgentState& a, const AgentState& b) {
   return (b.speed - a.speed) / (b.t - a.t);
 }
 
+// wrap_angle(b.heading − a.heading), bit for bit: wrap_angle returns ±0 as it is, and a log
+// on a straight road keeps its heading sample after sample, so the call is mostly skipped.
+double heading_change(const AgentState& a, const AgentState& b) {
+  const double change = b.heading - a.heading;
+  return change == 0 ? change : wrap_angle(change);
+}
+
 double turn_rate(const AgentState& a, const AgentState& b) {
-  return wrap_angle(b.heading - a.heading) / (b.t - a.t);
+  return heading_change(a, b) / (b.t - a.t);
 }
 
 }  // namespace
@@ -56,7 +63,7 @@ AgentState interpolate(const AgentState& a, const AgentState& b, double t) {
   out.t = t;
   out.x = a.x + u * (b.x - a.x);
   out.y = a.y + u * (b.y - a.y);
-  out.heading = wrap_angle(a.heading + u * wrap_angle(b.heading - a.heading));
+  out.heading = wrap_angle(a.heading + u * heading_change(a, b));
   out.speed = a.speed + u * (b.speed - a.speed);
   return out;
 }
@@ -99,12 +106,15 @@ double Trajectory::yaw_rate_at(double t) const {
   return turn_rate(samples[i], samples[i + 1]);
 }
 
+// (Lambdas, not the functions' pointers: per_interval then inlines them.)
 std::vector<double> Trajectory::accelerations_at(const std::vector<double>& times) const {
-  return per_interval(samples, times, slope_of_speed);
+  return per_interval(samples, times,
+                      [](const AgentState& a, const AgentState& b) { return slope_of_speed(a, b); });
 }
 
 std::vector<double> Trajectory::yaw_rates_at(const std::vector<double>& times) const {
-  return per_interval(samples, times, turn_rate);
+  return per_interval(samples, times,
+                      [](const AgentState& a, const AgentState& b) { return turn_rate(a, b); });
 }
 
 }  // namespace fraccol::risk
