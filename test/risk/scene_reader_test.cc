@@ -52,6 +52,29 @@ std::vector<Scene> read_all(const fs::path& file) {
   return out;
 }
 
+// Both scenes hold the same agents with the same samples.
+void expect_same_scene(const Scene& a, const Scene& b) {
+  EXPECT_EQ(b.id, a.id);
+  ASSERT_EQ(b.agents.size(), a.agents.size());
+  for (std::size_t k = 0; k < a.agents.size(); ++k) {
+    const Trajectory& p = a.agents[k];
+    const Trajectory& q = b.agents[k];
+    EXPECT_EQ(q.id, p.id);
+    EXPECT_EQ(q.type, p.type);
+    EXPECT_EQ(q.length, p.length);
+    EXPECT_EQ(q.width, p.width);
+    EXPECT_EQ(q.mass, p.mass);
+    ASSERT_EQ(q.samples.size(), p.samples.size());
+    for (std::size_t i = 0; i < p.samples.size(); ++i) {
+      const AgentState& u = p.samples[i];
+      const AgentState& v = q.samples[i];
+      EXPECT_TRUE(u.t == v.t && u.x == v.x && u.y == v.y && u.heading == v.heading &&
+                  u.speed == v.speed)
+          << "scene " << a.id << " agent " << p.id << " sample " << i;
+    }
+  }
+}
+
 template <typename Read>
 InputError error_of(Read&& read) {
   try {
@@ -187,24 +210,7 @@ TEST(SceneReader, ReadsColumnsInAnyOrderTheSame) {
   ASSERT_EQ(a.size(), 1u);
   ASSERT_EQ(b.size(), 1u);
   ASSERT_EQ(b[0].agents.size(), 2u);
-  EXPECT_EQ(b[0].id, a[0].id);
-  for (std::size_t k = 0; k < 2; ++k) {
-    const Trajectory& p = a[0].agents[k];
-    const Trajectory& q = b[0].agents[k];
-    EXPECT_EQ(q.id, p.id);
-    EXPECT_EQ(q.type, p.type);
-    EXPECT_EQ(q.length, p.length);
-    EXPECT_EQ(q.width, p.width);
-    EXPECT_EQ(q.mass, p.mass);
-    ASSERT_EQ(q.samples.size(), p.samples.size());
-    for (std::size_t i = 0; i < p.samples.size(); ++i) {
-      EXPECT_EQ(q.samples[i].t, p.samples[i].t);
-      EXPECT_EQ(q.samples[i].x, p.samples[i].x);
-      EXPECT_EQ(q.samples[i].y, p.samples[i].y);
-      EXPECT_EQ(q.samples[i].heading, p.samples[i].heading);
-      EXPECT_EQ(q.samples[i].speed, p.samples[i].speed);
-    }
-  }
+  expect_same_scene(a[0], b[0]);
   EXPECT_EQ(b[0].agents[1].type, AgentType::kBicycle);
   EXPECT_EQ(b[0].agents[1].samples[0].x, 5);
 }
@@ -526,25 +532,8 @@ TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
   ASSERT_EQ(a.size(), 40u);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].id, b[i].id);
     EXPECT_EQ(a[i].first_line, b[i].first_line);
-    for (std::size_t k = 0; k < 2; ++k) {
-      const Trajectory& x = a[i].agents[k];
-      const Trajectory& y = b[i].agents[k];
-      EXPECT_EQ(x.id, y.id);
-      EXPECT_EQ(x.type, y.type);
-      EXPECT_EQ(x.length, y.length);
-      EXPECT_EQ(x.width, y.width);
-      EXPECT_EQ(x.mass, y.mass);
-      ASSERT_EQ(x.samples.size(), y.samples.size());
-      for (std::size_t j = 0; j < x.samples.size(); ++j) {
-        const AgentState& p = x.samples[j];
-        const AgentState& q = y.samples[j];
-        EXPECT_TRUE(p.t == q.t && p.x == q.x && p.y == q.y && p.heading == q.heading &&
-                    p.speed == q.speed)
-            << "scene " << a[i].id << " agent " << x.id << " sample " << j;
-      }
-    }
+    expect_same_scene(a[i], b[i]);
   }
 }
 
