@@ -185,10 +185,12 @@ void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s
 }
 
 // Where a motion's arclength can be blocked, per sample: the lowest blocked arclength of
-// every sample range [k, k + 2^p), so that one comparison rules out a whole range.
+// every sample range [k, k + 2^p), so that one comparison rules out a whole range, and of
+// every suffix [k, n).
 class LowestBlocked {
  public:
-  explicit LowestBlocked(std::vector<double> low) {
+  explicit LowestBlocked(std::vector<double> low) : floor_(low.size() + 1, kInf) {
+    for (std::size_t k = low.size(); k-- > 0;) floor_[k] = std::min(floor_[k + 1], low[k]);
     levels_.push_back(std::move(low));
     for (std::size_t w = 1; 2 * w <= levels_[0].size(); w *= 2) {
       const std::vector<double>& prev = levels_.back();
@@ -198,19 +200,51 @@ class LowestBlocked {
     }
   }
 
+  /// First sample j in [k, n] from which no interval starts below s: arclength never
+  /// decreases, so a motion whose final arclength is s cannot hit from j on.
+  std::size_t none_below(std::size_t k, double s) const {
+    return static_cast<std::size_t>(
+        std::lower_bound(floor_.begin() + static_cast<std::ptrdiff_t>(k), floor_.end() - 1, s,
+                         [](double f, double x) { return f < x; }) -
+        floor_.begin());
+  }
+
   /// First sample j in [k, end) at which the arclength bound s_ref + v·(t_j − t_ref) (which
   /// grows with j) may exceed the lowest blocked arclength; `end` when there is none.
   std::size_t next_candidate(const std::vector<double>& times, std::size_t k, std::size_t end,
                              double s_ref, double t_ref, double v) const {
     const auto bound = [&](std::size_t j) { return s_ref + v * (times[j] - t_ref) + kMargin; };
+    // Range [k, k + 2^p) is free when the bound at its end cannot reach its lowest blocked
+    // arclength. The range size is kept from one skip to the next and grown or shrunk by
+    // one level at a time (a gallop), so a long free stretch costs O(log n) tests in all.
+    const auto free = [&](std::size_t p) {
+      return k + (std::size_t{1} << p) <= end &&
+             levels_[p][k] >= bound(k + (std::size_t{1} << p) - 1);
+    };
+    std::size_t p = 0;
     while (k < end) {
-      if (levels_[0][k] < bound(k)) return k;
-      // Gallop: the largest range [k, k + 2^p) that the bound at its end cannot reach.
-      std::size_t p = 0;
-      while (p + 1 < levels_.size() && k + (std::size_t{2} << p) <= end &&
-             levels_[p + 1][k] >= bound(k + (std::size_t{2} << p) - 1)) {
-        ++p;
+      const double b = bound(k);
+      if (levels_[0][k] < b) return k;
+      if (b <= floor_[k]) {
+        // Nothing from k on starts below floor_[k]: every sample whose bound stays at or
+        // below it is free. The bound grows by v·Δt a sample, so the first that exceeds it
+        // is where that says, give or take the rounding that the comparisons below correct
+        // (for a standing initiator this is the only step).
+        const double f = floor_[k];
+        std::size_t j = end;
+        if (k + 1 < end) {
+          const double samples = std::ceil((f - b) / (v * (times[k + 1] - times[k])));
+          if (samples < static_cast<double>(end - k)) {
+            j = k + std::max<std::size_t>(1, static_cast<std::size_t>(samples));
+          }
+        }
+        while (j > k + 1 && bound(j - 1) > f) --j;
+        while (j < end && bound(j) <= f) ++j;
+        k = j;
+        continue;
       }
+      while (p + 1 < levels_.size() && free(p + 1)) ++p;
+      while (p > 0 && !free(p)) --p;
       k += std::size_t{1} << p;
     }
     return end;
@@ -218,6 +252,7 @@ class LowestBlocked {
 
  private:
   std::vector<std::vector<double>> levels_;  // levels_[p][k] = min of low over [k, k + 2^p)
+  std::vector<double> floor_;                // floor_[k] = min of low over [k, n)
 };
 
 }  // namespace
@@ -234,9 +269,6 @@ struct FastKernel::Table {
   ReachBounds bounds;
   std::vector<Interval> intervals;  // those of sample k are [begin[k], begin[k+1])
   std::vector<std::size_t> begin;
-  // floor[k]: no interval at any sample ≥ k starts below it; arclength never decreases, so a
-  // motion whose final arclength is at or below floor[k] cannot hit from k on.
-  std::vector<double> floor;
   std::optional<LowestBlocked> lowest;
   std::size_t logged_hit = 0;  // first sample at which the logged arclength is blocked
 
@@ -310,8 +342,6 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
   for (std::size_t k = 0; k < samples; ++k) {
     for (const Interval& iv : t.blocked(k)) low[k] = std::min(low[k], iv.lo);
   }
-  t.floor.assign(samples + 1, kInf);
-  for (std::size_t k = samples; k-- > 0;) t.floor[k] = std::min(t.floor[k + 1], low[k]);
   t.lowest.emplace(std::move(low));
   t.logged_hit = samples;
   for (std::size_t k = 0; k < samples && t.logged_hit == samples; ++k) {
@@ -335,35 +365,35 @@ std::vector<int> first_hits_fast(const RolloutSetup& setup,
 std::vector<int> FastKernel::first_hits(std::span<const ResponderMotion> motions) const {
   const RolloutSetup& setup = *setup_;
   const std::size_t n = motions.size();
-  const std::size_t samples = setup.times.size();
   std::vector<int> hits(n, -1);
   if (n == 0) return hits;
   const ReachBounds bounds = reach_bounds(setup, motions);
   const std::shared_ptr<const Table> own =
       covers(table_->bounds, bounds, setup.times.back()) ? table_ : build_table(setup, bounds);
   const Table& table = *own;
-  const std::vector<double>& floor = table.floor;
   const LowestBlocked& lowest = *table.lowest;
   const auto blocked = [&](std::size_t k) { return table.blocked(k); };
   const std::size_t logged_hit = table.logged_hit;
   const double t_last = setup.times.back();
+  // Samples up to the reaction (t_k ≤ t_react) replay the log; grids run hrt-major, so
+  // consecutive motions mostly share their reaction time and its first reacted sample.
+  double last_react = std::numeric_limits<double>::quiet_NaN();
+  std::size_t reacted = 0;
   for (std::size_t m = 0; m < n; ++m) {
     const ResponderMotion& motion = motions[m];
-    // Samples up to the reaction (t_k ≤ t_react) replay the log.
-    const std::size_t reacted = static_cast<std::size_t>(
-        std::upper_bound(setup.times.begin(), setup.times.end(), motion.t_react) -
-        setup.times.begin());
+    if (!same_bits(motion.t_react, last_react)) {
+      last_react = motion.t_react;
+      reacted = static_cast<std::size_t>(
+          std::upper_bound(setup.times.begin(), setup.times.end(), motion.t_react) -
+          setup.times.begin());
+    }
     if (logged_hit < reacted) {
       hits[m] = static_cast<int>(logged_hit);
       continue;
     }
     // From the first sample at which floor ≥ the final arclength on, it cannot hit.
     const double s_final = motion_s(motion, t_last, setup.s_logged.back());
-    const std::size_t end = static_cast<std::size_t>(
-        std::lower_bound(floor.begin() + static_cast<std::ptrdiff_t>(reacted),
-                         floor.begin() + static_cast<std::ptrdiff_t>(samples), s_final,
-                         [](double f, double s) { return f < s; }) -
-        floor.begin());
+    const std::size_t end = lowest.none_below(reacted, s_final);
     // After the reaction speed never grows, so s(t) ≤ s_ref + v_ref·(t − t_ref) from any
     // point (t_ref, s_ref, v_ref) of the motion: samples the line cannot reach are skipped.
     double t_ref = motion.t_react, s_ref = motion.s0, v_ref = motion.v0;

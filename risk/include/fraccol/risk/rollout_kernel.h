@@ -30,7 +30,8 @@ std::vector<int> first_hits(Kernel kernel, const RolloutSetup& setup,
 /// and reused by every call whose motions reach no farther. Each rollout is then found
 /// without visiting every sample: after its reaction its speed never grows, so the line
 /// s + v·(t − t_ref) from its last evaluated sample bounds it, and samples whose lowest
-/// blocked arclength that line cannot reach are skipped (a min-table over sample ranges).
+/// blocked arclength that line cannot reach are skipped (min-tables over sample ranges and
+/// over each sample's remaining samples).
 class FastKernel {
  public:
   FastKernel(const RolloutSetup& setup, std::span<const ResponderMotion> reach_of);
