@@ -108,7 +108,7 @@ bool segment_interval(const RolloutSetup& setup, const OrientedBox& ib, const Ve
   return true;
 }
 
-// Broad phase of append_blocked_intervals: given segment j out of `reach` of `p`, the last
+// Broad phase of BlockedScan::append: given segment j out of `reach` of `p`, the last
 // segment up to j_end that is surely out of reach too. The path is no longer than its
 // arclength, so from the start q of segment j + 1 every point within arclength σ of it lies
 // at least |p − q| − σ from p: the segments that end within σ = |p − q| − reach of q are
@@ -121,7 +121,9 @@ std::size_t last_out_of_reach(const Path& path, std::size_t j, const Vec2& p, do
   const PathSegment& next = path.segments()[j + 1];
   const double slack = (next.start - p).norm() - reach;
   if (!(slack > 1e-3)) return j;
-  const std::size_t last = path.segment_index(next.s0 + slack * (1 - 1e-6) - 1e-3);
+  const double s_far = next.s0 + slack * (1 - 1e-6) - 1e-3;
+  if (j_end + 1 < path.segments().size() && s_far >= path.segments()[j_end + 1].s0) return j_end;
+  const std::size_t last = path.segment_index(s_far, j + 1);
   if (last <= j + 1) return j;
   return last > j_end ? j_end : last - 1;  // `last` itself may reach
 }
@@ -132,48 +134,70 @@ struct Span {
   double a = kInf, b = -kInf;
 };
 
-// Appends sample k's merged intervals to `out` (which may hold earlier samples' intervals).
-// `memo`, when given, has one entry per path segment and is reused across samples; `core`,
-// when given, receives the span of the segments that passed the distance test.
-void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo, double s_hi,
-                              std::vector<Interval>& out, std::vector<SegmentMemo>* memo = nullptr,
-                              Span* core = nullptr) {
+// Just below the lowest arclength x of a segment past the first (x > 0): the open bound
+// std::nextafter(x, −∞), without the call.
+double just_below(double x) {
+  return x > 0 && std::isfinite(x) ? std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) - 1)
+                                   : std::nextafter(x, -kInf);
+}
+
+// Blocked intervals sample by sample, carrying from one sample to the next what does not
+// change much: the boxes' reach, the segments where the last sample's range began and ended
+// (searches start there), and each segment's interval for the last box it was computed for.
+class BlockedScan {
+ public:
+  explicit BlockedScan(const RolloutSetup& setup)
+      : setup_(setup),
+        reach_(half_diagonal(setup.conflict->initiator.length, setup.conflict->initiator.width) +
+               half_diagonal(setup.conflict->responder.length, setup.conflict->responder.width)),
+        memo_(setup.path.segments().size()) {}
+
+  /// Appends sample k's merged intervals within arclengths [s_lo, s_hi] to `out` (which may
+  /// hold earlier samples' intervals); `core`, when given, receives the span of the segments
+  /// that passed the distance test.
+  void append(std::size_t k, double s_lo, double s_hi, std::vector<Interval>& out,
+              Span* core = nullptr);
+
+ private:
+  const RolloutSetup& setup_;
+  double reach_;
+  std::size_t j_lo_ = 0, j_hi_ = 0;
+  std::vector<SegmentMemo> memo_;  // one per path segment
+};
+
+void BlockedScan::append(std::size_t k, double s_lo, double s_hi, std::vector<Interval>& out,
+                         Span* core) {
   const std::size_t first = out.size();
+  const RolloutSetup& setup = setup_;
   const OrientedBox& ib = setup.initiator_boxes[k];
-  const Trajectory& r = setup.conflict->responder;
-  const double reach = half_diagonal(ib.length, ib.width) + half_diagonal(r.length, r.width);
   const Vec2& u = setup.initiator_axes[k];
   const auto& segments = setup.path.segments();
-  const std::size_t j_end = setup.path.segment_index(s_hi + kMargin);
-  for (std::size_t j = setup.path.segment_index(s_lo - kMargin); j <= j_end; ++j) {
+  const std::size_t j_end = j_hi_ = setup.path.segment_index(s_hi + kMargin, j_hi_);
+  j_lo_ = setup.path.segment_index(s_lo - kMargin, j_lo_);
+  for (std::size_t j = j_lo_; j <= j_end; ++j) {
     const PathSegment& seg = segments[j];
     if (distance_to_segment(ib.center, seg, std::max(seg.s0, s_lo - kMargin),
-                            std::min(seg.s1, s_hi + kMargin)) >= reach) {
-      j = last_out_of_reach(setup.path, j, ib.center, reach, j_end);
+                            std::min(seg.s1, s_hi + kMargin)) >= reach_) {
+      j = last_out_of_reach(setup.path, j, ib.center, reach_, j_end);
       continue;
     }
     if (core) {
       core->a = std::min(core->a, seg.s0);
       core->b = std::max(core->b, seg.s1);
     }
-    double lo = 0, hi = 0;
-    bool ok = false;
-    SegmentMemo* m = memo ? &(*memo)[j] : nullptr;
-    if (m && same_bits(m->center.x(), ib.center.x()) && same_bits(m->center.y(), ib.center.y()) &&
-        same_bits(m->heading, ib.heading)) {
-      lo = m->lo;
-      hi = m->hi;
-      ok = m->ok;
-    } else {
-      ok = segment_interval(setup, ib, u, seg, lo, hi);
-      if (m) *m = SegmentMemo{ib.center, ib.heading, lo, hi, ok};
+    SegmentMemo& m = memo_[j];
+    if (!same_bits(m.center.x(), ib.center.x()) || !same_bits(m.center.y(), ib.center.y()) ||
+        !same_bits(m.heading, ib.heading)) {
+      m.center = ib.center;
+      m.heading = ib.heading;
+      m.ok = segment_interval(setup, ib, u, seg, m.lo, m.hi);
     }
-    if (!ok) continue;
-    lo += seg.s0;
-    hi += seg.s0;
+    if (!m.ok) continue;
+    double lo = m.lo + seg.s0;
+    double hi = m.hi + seg.s0;
     // A segment owns [s0, s1): the first extends backwards, the last forwards, and a
     // closed lower end becomes the open bound just below it.
-    if (j > 0 && lo < seg.s0) lo = std::nextafter(seg.s0, -kInf);
+    if (j > 0 && lo < seg.s0) lo = just_below(seg.s0);
     hi = std::min(hi, seg.s1);
     if (lo >= hi) continue;
     if (out.size() > first && lo < out.back().hi) {
@@ -260,7 +284,7 @@ class LowestBlocked {
 std::vector<Interval> blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo,
                                         double s_hi) {
   std::vector<Interval> out;
-  append_blocked_intervals(setup, k, s_lo, s_hi, out);
+  BlockedScan(setup).append(k, s_lo, s_hi, out);
   return out;
 }
 
@@ -305,7 +329,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
   const std::size_t samples = setup.times.size();
   t.bounds = bounds;
   t.begin.assign(samples + 1, 0);
-  std::vector<SegmentMemo> memo(setup.path.segments().size());
+  BlockedScan scan(setup);
   // A box that repeats (a stopped initiator) has the same segments within reach at every
   // sample: once their whole span lies inside a sample's arclength range, the clamping to
   // that range changes none of their distances, and no other segment can pass, so the
@@ -326,7 +350,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
       if (!repeated || !same_box(*repeated, k)) {
         whole.clear();
         span = Span{};
-        append_blocked_intervals(setup, k, -kInf, kInf, whole, &memo, &span);
+        scan.append(k, -kInf, kInf, whole, &span);
         repeated = k;
       }
       if (lo - kMargin <= span.a && span.b <= hi + kMargin) {
@@ -334,7 +358,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
         continue;
       }
     }
-    append_blocked_intervals(setup, k, lo, hi, t.intervals, &memo);
+    scan.append(k, lo, hi, t.intervals);
   }
   t.begin[samples] = t.intervals.size();
   // low[k]: no interval of sample k starts below it (+∞: none).

@@ -59,6 +59,41 @@ std::size_t Path::segment_index(double s) const {
   return static_cast<std::size_t>(after - segments_.begin()) - 1;
 }
 
+std::size_t Path::search_from(double s, std::size_t near) const {
+  // The answer is the last j with j = 0 or s0_j ≤ s, i.e. one before the first j ≥ 1 that
+  // starts after s (as in segment_index(s), a NaN never does). Gallop from `near` until
+  // [lo, hi) brackets that, then bisect.
+  const std::size_t n = segments_.size();
+  if (near >= n) return segment_index(s);  // no hint: bisect the whole path
+  const auto after = [&](std::size_t j) { return s < segments_[j].s0; };
+  std::size_t lo = near, hi = n;
+  if (lo > 0 && after(lo)) {
+    hi = lo;
+    for (std::size_t step = 1;; step *= 2) {
+      if (hi <= step) {
+        lo = 0;
+        break;
+      }
+      lo = hi - step;
+      if (!after(lo)) break;
+      hi = lo;
+    }
+  } else {
+    for (std::size_t step = 1; lo + step < n; step *= 2) {
+      if (after(lo + step)) {
+        hi = lo + step;
+        break;
+      }
+      lo += step;
+    }
+  }
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (after(mid) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
 PathPose Path::pose_at(double s) const {
   const PathSegment& seg = segments_[segment_index(s)];
   return PathPose{seg.start + (s - seg.s0) * seg.direction, seg.heading};

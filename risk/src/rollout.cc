@@ -109,14 +109,10 @@ FramedBox frame_on(const RolloutSetup& setup, double s, std::size_t j) {
           setup.segment_axes[j]};
 }
 
-// Path::segment_index(s), walked from the segment `j` of a nearby arclength (the
+// Path::segment_index(s) searched from the segment `j` of a nearby arclength (the
 // refinement's arclengths lie within one sample step); `j` becomes the result.
 std::size_t segment_near(const Path& path, double s, std::size_t& j) {
-  const auto& segments = path.segments();
-  if (j >= segments.size() || std::isnan(s)) return j = path.segment_index(s);
-  while (j + 1 < segments.size() && segments[j + 1].s0 <= s) ++j;
-  while (j > 0 && segments[j].s0 > s) --j;
-  return j;
+  return j = path.segment_index(s, j);
 }
 
 // Signed box separation shifted so that overlap (boxes_overlap) is exactly g < 0; `segment`

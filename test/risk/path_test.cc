@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -124,6 +125,31 @@ TEST(Path, SegmentIndexMatchesLinearScan) {
   }
   for (std::size_t i = 0; i < seg.size(); ++i) {
     EXPECT_EQ(path.segment_index(seg[i].s0), i);  // a vertex belongs to the segment it starts
+  }
+}
+
+TEST(Path, SegmentIndexSearchedFromAnySegmentIsTheSame) {
+  std::mt19937 rng(5);
+  const Path path(random_polyline(rng, 40), 0);
+  const std::size_t n = path.segments().size();
+  std::uniform_real_distribution<double> s(-10.0, path.segments().back().s0 + 10.0);
+  std::uniform_int_distribution<std::size_t> near(0, n);  // n: one past the end
+  for (int k = 0; k < 5000; ++k) {
+    const double v = s(rng);
+    const std::size_t from = near(rng);
+    EXPECT_EQ(path.segment_index(v, from), path.segment_index(v)) << "s = " << v << " from " << from;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t from : {std::size_t{0}, i, n - 1, n}) {
+      EXPECT_EQ(path.segment_index(path.segments()[i].s0, from), i);
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t from : {std::size_t{0}, n / 2, n}) {
+    EXPECT_EQ(path.segment_index(nan, from), path.segment_index(nan));
+    EXPECT_EQ(path.segment_index(inf, from), n - 1);
+    EXPECT_EQ(path.segment_index(-inf, from), 0u);
   }
 }
 

@@ -38,6 +38,20 @@ class Path {
   const std::vector<PathSegment>& segments() const { return segments_; }
   /// Index of the segment that contains arclength `s` (s < 0 maps to the first).
   std::size_t segment_index(double s) const;
+  /// The same, searched outward from segment `near` (any index; one past the end is fine):
+  /// O(1) when s lies on it, O(log d) for an answer d segments away; for callers whose
+  /// arclengths move little.
+  std::size_t segment_index(double s, std::size_t near) const {
+    const std::size_t n = segments_.size();
+    // s on segment `near` or one of its neighbours: a step, inline.
+    if (near < n && (near == 0 || segments_[near].s0 <= s)) {
+      if (near + 1 == n || s < segments_[near + 1].s0) return near;
+      if (near + 2 == n || s < segments_[near + 2].s0) {
+        if (segments_[near + 1].s0 <= s) return near + 1;
+      }
+    }
+    return search_from(s, near);
+  }
   /// Pose at arclength `s`; s < 0 extrapolates backwards along the first segment.
   PathPose pose_at(double s) const;
   /// Curvature dθ/ds [1/m] at arclength `s` of the path the polyline samples: the heading
@@ -47,6 +61,8 @@ class Path {
   double curvature_at(double s) const;
 
  private:
+  std::size_t search_from(double s, std::size_t near) const;  ///< segment_index(s, near)
+
   std::vector<double> point_s_;
   std::vector<PathSegment> segments_;
 };
