@@ -126,12 +126,11 @@ double markkula_t02(const RolloutSetup& setup, const ResponderMotion& nrm, doubl
 
 namespace {
 
-// The grid's motions: each reaction time resolved, the logged state looked up once per time.
-std::vector<ResponderMotion> grid_motions(const RolloutSetup& setup, const ConflictCase& conflict,
-                                          const std::vector<Reaction>& grid, bool kinematic,
-                                          double t02, double tc) {
-  std::vector<ResponderMotion> motions;
-  motions.reserve(grid.size());
+// The grid's motions, appended to `motions`: each reaction time resolved, the logged state
+// looked up once per time.
+void append_grid_motions(const RolloutSetup& setup, const ConflictCase& conflict,
+                         const std::vector<Reaction>& grid, bool kinematic, double t02, double tc,
+                         std::vector<ResponderMotion>& motions) {
   std::map<double, LoggedProgress::Point> logged_at;
   // Grids run hrt-major, so consecutive points mostly share their reaction time.
   const std::pair<const double, LoggedProgress::Point>* last = nullptr;
@@ -149,7 +148,6 @@ std::vector<ResponderMotion> grid_motions(const RolloutSetup& setup, const Confl
     }
     motions.push_back(make_motion(last->second, response));
   }
-  return motions;
 }
 
 
@@ -273,7 +271,7 @@ class Windows {
 // severity stage of score_conflict again (the logged outcome first, shared as there).
 SeverityVariantScore under_severity(Windows& windows, const ResponderMotion& logged_motion,
                                     const Windows::Hit& logged_hit, const std::vector<Reaction>& grid,
-                                    const std::vector<ResponderMotion>& motions,
+                                    std::span<const ResponderMotion> motions,
                                     const std::vector<Windows::Hit>& hits,
                                     const SeverityConfig& severity) {
   const Window& logged_window = windows.window(logged_hit.window);
@@ -310,12 +308,19 @@ std::vector<ConflictScore> score_responses(const ConflictCase& conflict,
   // With fixed timing the grid's motions are known before the baselines are scored, and one
   // fast kernel serves both (and every response's); Markkula timing needs the no-reaction
   // collision first.
-  std::vector<std::vector<ResponderMotion>> motions(responses.size());
+  // Those grids' motions are written where the kernel reads its reach from, not copied there.
   std::vector<ResponderMotion> reach = baselines;
+  std::size_t fixed = 0;
+  for (const ResponseModel* response : responses) {
+    if (!response->kinematic_grid) fixed += response->grid.size();
+  }
+  reach.reserve(reach.size() + fixed);  // no reallocation below: the spans stay valid
+  std::vector<std::span<const ResponderMotion>> motions(responses.size());
   for (std::size_t r = 0; r < responses.size(); ++r) {
     if (responses[r]->kinematic_grid) continue;
-    motions[r] = grid_motions(progress, conflict, responses[r]->grid, false, -1, kInf);
-    reach.insert(reach.end(), motions[r].begin(), motions[r].end());
+    const std::size_t begin = reach.size();
+    append_grid_motions(progress, conflict, responses[r]->grid, false, -1, kInf, reach);
+    motions[r] = std::span<const ResponderMotion>(reach).subspan(begin);
   }
   windows.build_kernel(reach);
   clock.lap(&ScoreTimings::setup);
@@ -349,9 +354,12 @@ std::vector<ConflictScore> score_responses(const ConflictCase& conflict,
     score.kinematic_timing = response.kinematic_grid && t02 >= 0;
     const std::vector<Reaction>& grid =
         score.kinematic_timing ? *response.kinematic_grid : response.grid;
+    std::vector<ResponderMotion> timed;  // a kinematic grid's motions, known only now
     if (response.kinematic_grid) {
-      motions[r] = grid_motions(progress, conflict, grid, score.kinematic_timing, t02,
-                                common.nrm.t_contact);
+      timed.reserve(grid.size());
+      append_grid_motions(progress, conflict, grid, score.kinematic_timing, t02,
+                          common.nrm.t_contact, timed);
+      motions[r] = timed;
     }
     clock.lap(&ScoreTimings::setup);
     const std::vector<Windows::Hit> hits = windows.hits(motions[r]);
