@@ -108,7 +108,7 @@ bool segment_interval(const RolloutSetup& setup, const OrientedBox& ib, const Ve
   return true;
 }
 
-// Broad phase of append_blocked_intervals: given segment j out of `reach` of `p`, the last
+// Broad phase of BlockedScan::append: given segment j out of `reach` of `p`, the last
 // segment up to j_end that is surely out of reach too. The path is no longer than its
 // arclength, so from the start q of segment j + 1 every point within arclength σ of it lies
 // at least |p − q| − σ from p: the segments that end within σ = |p − q| − reach of q are
@@ -121,7 +121,9 @@ std::size_t last_out_of_reach(const Path& path, std::size_t j, const Vec2& p, do
   const PathSegment& next = path.segments()[j + 1];
   const double slack = (next.start - p).norm() - reach;
   if (!(slack > 1e-3)) return j;
-  const std::size_t last = path.segment_index(next.s0 + slack * (1 - 1e-6) - 1e-3);
+  const double s_far = next.s0 + slack * (1 - 1e-6) - 1e-3;
+  if (j_end + 1 < path.segments().size() && s_far >= path.segments()[j_end + 1].s0) return j_end;
+  const std::size_t last = path.segment_index(s_far, j + 1);
   if (last <= j + 1) return j;
   return last > j_end ? j_end : last - 1;  // `last` itself may reach
 }
@@ -132,48 +134,70 @@ struct Span {
   double a = kInf, b = -kInf;
 };
 
-// Appends sample k's merged intervals to `out` (which may hold earlier samples' intervals).
-// `memo`, when given, has one entry per path segment and is reused across samples; `core`,
-// when given, receives the span of the segments that passed the distance test.
-void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo, double s_hi,
-                              std::vector<Interval>& out, std::vector<SegmentMemo>* memo = nullptr,
-                              Span* core = nullptr) {
+// Just below the lowest arclength x of a segment past the first (x > 0): the open bound
+// std::nextafter(x, −∞), without the call.
+double just_below(double x) {
+  return x > 0 && std::isfinite(x) ? std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) - 1)
+                                   : std::nextafter(x, -kInf);
+}
+
+// Blocked intervals sample by sample, carrying from one sample to the next what does not
+// change much: the boxes' reach, the segments where the last sample's range began and ended
+// (searches start there), and each segment's interval for the last box it was computed for.
+class BlockedScan {
+ public:
+  explicit BlockedScan(const RolloutSetup& setup)
+      : setup_(setup),
+        reach_(half_diagonal(setup.conflict->initiator.length, setup.conflict->initiator.width) +
+               half_diagonal(setup.conflict->responder.length, setup.conflict->responder.width)),
+        memo_(setup.path.segments().size()) {}
+
+  /// Appends sample k's merged intervals within arclengths [s_lo, s_hi] to `out` (which may
+  /// hold earlier samples' intervals); `core`, when given, receives the span of the segments
+  /// that passed the distance test.
+  void append(std::size_t k, double s_lo, double s_hi, std::vector<Interval>& out,
+              Span* core = nullptr);
+
+ private:
+  const RolloutSetup& setup_;
+  double reach_;
+  std::size_t j_lo_ = 0, j_hi_ = 0;
+  std::vector<SegmentMemo> memo_;  // one per path segment
+};
+
+void BlockedScan::append(std::size_t k, double s_lo, double s_hi, std::vector<Interval>& out,
+                         Span* core) {
   const std::size_t first = out.size();
+  const RolloutSetup& setup = setup_;
   const OrientedBox& ib = setup.initiator_boxes[k];
-  const Trajectory& r = setup.conflict->responder;
-  const double reach = half_diagonal(ib.length, ib.width) + half_diagonal(r.length, r.width);
   const Vec2& u = setup.initiator_axes[k];
   const auto& segments = setup.path.segments();
-  const std::size_t j_end = setup.path.segment_index(s_hi + kMargin);
-  for (std::size_t j = setup.path.segment_index(s_lo - kMargin); j <= j_end; ++j) {
+  const std::size_t j_end = j_hi_ = setup.path.segment_index(s_hi + kMargin, j_hi_);
+  j_lo_ = setup.path.segment_index(s_lo - kMargin, j_lo_);
+  for (std::size_t j = j_lo_; j <= j_end; ++j) {
     const PathSegment& seg = segments[j];
     if (distance_to_segment(ib.center, seg, std::max(seg.s0, s_lo - kMargin),
-                            std::min(seg.s1, s_hi + kMargin)) >= reach) {
-      j = last_out_of_reach(setup.path, j, ib.center, reach, j_end);
+                            std::min(seg.s1, s_hi + kMargin)) >= reach_) {
+      j = last_out_of_reach(setup.path, j, ib.center, reach_, j_end);
       continue;
     }
     if (core) {
       core->a = std::min(core->a, seg.s0);
       core->b = std::max(core->b, seg.s1);
     }
-    double lo = 0, hi = 0;
-    bool ok = false;
-    SegmentMemo* m = memo ? &(*memo)[j] : nullptr;
-    if (m && same_bits(m->center.x(), ib.center.x()) && same_bits(m->center.y(), ib.center.y()) &&
-        same_bits(m->heading, ib.heading)) {
-      lo = m->lo;
-      hi = m->hi;
-      ok = m->ok;
-    } else {
-      ok = segment_interval(setup, ib, u, seg, lo, hi);
-      if (m) *m = SegmentMemo{ib.center, ib.heading, lo, hi, ok};
+    SegmentMemo& m = memo_[j];
+    if (!same_bits(m.center.x(), ib.center.x()) || !same_bits(m.center.y(), ib.center.y()) ||
+        !same_bits(m.heading, ib.heading)) {
+      m.center = ib.center;
+      m.heading = ib.heading;
+      m.ok = segment_interval(setup, ib, u, seg, m.lo, m.hi);
     }
-    if (!ok) continue;
-    lo += seg.s0;
-    hi += seg.s0;
+    if (!m.ok) continue;
+    double lo = m.lo + seg.s0;
+    double hi = m.hi + seg.s0;
     // A segment owns [s0, s1): the first extends backwards, the last forwards, and a
     // closed lower end becomes the open bound just below it.
-    if (j > 0 && lo < seg.s0) lo = std::nextafter(seg.s0, -kInf);
+    if (j > 0 && lo < seg.s0) lo = just_below(seg.s0);
     hi = std::min(hi, seg.s1);
     if (lo >= hi) continue;
     if (out.size() > first && lo < out.back().hi) {
@@ -185,10 +209,12 @@ void append_blocked_intervals(const RolloutSetup& setup, std::size_t k, double s
 }
 
 // Where a motion's arclength can be blocked, per sample: the lowest blocked arclength of
-// every sample range [k, k + 2^p), so that one comparison rules out a whole range.
+// every sample range [k, k + 2^p), so that one comparison rules out a whole range, and of
+// every suffix [k, n).
 class LowestBlocked {
  public:
-  explicit LowestBlocked(std::vector<double> low) {
+  explicit LowestBlocked(std::vector<double> low) : floor_(low.size() + 1, kInf) {
+    for (std::size_t k = low.size(); k-- > 0;) floor_[k] = std::min(floor_[k + 1], low[k]);
     levels_.push_back(std::move(low));
     for (std::size_t w = 1; 2 * w <= levels_[0].size(); w *= 2) {
       const std::vector<double>& prev = levels_.back();
@@ -198,19 +224,51 @@ class LowestBlocked {
     }
   }
 
+  /// First sample j in [k, n] from which no interval starts below s: arclength never
+  /// decreases, so a motion whose final arclength is s cannot hit from j on.
+  std::size_t none_below(std::size_t k, double s) const {
+    return static_cast<std::size_t>(
+        std::lower_bound(floor_.begin() + static_cast<std::ptrdiff_t>(k), floor_.end() - 1, s,
+                         [](double f, double x) { return f < x; }) -
+        floor_.begin());
+  }
+
   /// First sample j in [k, end) at which the arclength bound s_ref + v·(t_j − t_ref) (which
   /// grows with j) may exceed the lowest blocked arclength; `end` when there is none.
   std::size_t next_candidate(const std::vector<double>& times, std::size_t k, std::size_t end,
                              double s_ref, double t_ref, double v) const {
     const auto bound = [&](std::size_t j) { return s_ref + v * (times[j] - t_ref) + kMargin; };
+    // Range [k, k + 2^p) is free when the bound at its end cannot reach its lowest blocked
+    // arclength. The range size is kept from one skip to the next and grown or shrunk by
+    // one level at a time (a gallop), so a long free stretch costs O(log n) tests in all.
+    const auto free = [&](std::size_t p) {
+      return k + (std::size_t{1} << p) <= end &&
+             levels_[p][k] >= bound(k + (std::size_t{1} << p) - 1);
+    };
+    std::size_t p = 0;
     while (k < end) {
-      if (levels_[0][k] < bound(k)) return k;
-      // Gallop: the largest range [k, k + 2^p) that the bound at its end cannot reach.
-      std::size_t p = 0;
-      while (p + 1 < levels_.size() && k + (std::size_t{2} << p) <= end &&
-             levels_[p + 1][k] >= bound(k + (std::size_t{2} << p) - 1)) {
-        ++p;
+      const double b = bound(k);
+      if (levels_[0][k] < b) return k;
+      if (b <= floor_[k]) {
+        // Nothing from k on starts below floor_[k]: every sample whose bound stays at or
+        // below it is free. The bound grows by v·Δt a sample, so the first that exceeds it
+        // is where that says, give or take the rounding that the comparisons below correct
+        // (for a standing initiator this is the only step).
+        const double f = floor_[k];
+        std::size_t j = end;
+        if (k + 1 < end) {
+          const double samples = std::ceil((f - b) / (v * (times[k + 1] - times[k])));
+          if (samples < static_cast<double>(end - k)) {
+            j = k + std::max<std::size_t>(1, static_cast<std::size_t>(samples));
+          }
+        }
+        while (j > k + 1 && bound(j - 1) > f) --j;
+        while (j < end && bound(j) <= f) ++j;
+        k = j;
+        continue;
       }
+      while (p + 1 < levels_.size() && free(p + 1)) ++p;
+      while (p > 0 && !free(p)) --p;
       k += std::size_t{1} << p;
     }
     return end;
@@ -218,6 +276,7 @@ class LowestBlocked {
 
  private:
   std::vector<std::vector<double>> levels_;  // levels_[p][k] = min of low over [k, k + 2^p)
+  std::vector<double> floor_;                // floor_[k] = min of low over [k, n)
 };
 
 }  // namespace
@@ -225,7 +284,7 @@ class LowestBlocked {
 std::vector<Interval> blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo,
                                         double s_hi) {
   std::vector<Interval> out;
-  append_blocked_intervals(setup, k, s_lo, s_hi, out);
+  BlockedScan(setup).append(k, s_lo, s_hi, out);
   return out;
 }
 
@@ -234,9 +293,6 @@ struct FastKernel::Table {
   ReachBounds bounds;
   std::vector<Interval> intervals;  // those of sample k are [begin[k], begin[k+1])
   std::vector<std::size_t> begin;
-  // floor[k]: no interval at any sample ≥ k starts below it; arclength never decreases, so a
-  // motion whose final arclength is at or below floor[k] cannot hit from k on.
-  std::vector<double> floor;
   std::optional<LowestBlocked> lowest;
   std::size_t logged_hit = 0;  // first sample at which the logged arclength is blocked
 
@@ -273,7 +329,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
   const std::size_t samples = setup.times.size();
   t.bounds = bounds;
   t.begin.assign(samples + 1, 0);
-  std::vector<SegmentMemo> memo(setup.path.segments().size());
+  BlockedScan scan(setup);
   // A box that repeats (a stopped initiator) has the same segments within reach at every
   // sample: once their whole span lies inside a sample's arclength range, the clamping to
   // that range changes none of their distances, and no other segment can pass, so the
@@ -294,7 +350,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
       if (!repeated || !same_box(*repeated, k)) {
         whole.clear();
         span = Span{};
-        append_blocked_intervals(setup, k, -kInf, kInf, whole, &memo, &span);
+        scan.append(k, -kInf, kInf, whole, &span);
         repeated = k;
       }
       if (lo - kMargin <= span.a && span.b <= hi + kMargin) {
@@ -302,7 +358,7 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
         continue;
       }
     }
-    append_blocked_intervals(setup, k, lo, hi, t.intervals, &memo);
+    scan.append(k, lo, hi, t.intervals);
   }
   t.begin[samples] = t.intervals.size();
   // low[k]: no interval of sample k starts below it (+∞: none).
@@ -310,8 +366,6 @@ std::shared_ptr<const FastKernel::Table> build_table(const RolloutSetup& setup,
   for (std::size_t k = 0; k < samples; ++k) {
     for (const Interval& iv : t.blocked(k)) low[k] = std::min(low[k], iv.lo);
   }
-  t.floor.assign(samples + 1, kInf);
-  for (std::size_t k = samples; k-- > 0;) t.floor[k] = std::min(t.floor[k + 1], low[k]);
   t.lowest.emplace(std::move(low));
   t.logged_hit = samples;
   for (std::size_t k = 0; k < samples && t.logged_hit == samples; ++k) {
@@ -335,35 +389,35 @@ std::vector<int> first_hits_fast(const RolloutSetup& setup,
 std::vector<int> FastKernel::first_hits(std::span<const ResponderMotion> motions) const {
   const RolloutSetup& setup = *setup_;
   const std::size_t n = motions.size();
-  const std::size_t samples = setup.times.size();
   std::vector<int> hits(n, -1);
   if (n == 0) return hits;
   const ReachBounds bounds = reach_bounds(setup, motions);
   const std::shared_ptr<const Table> own =
       covers(table_->bounds, bounds, setup.times.back()) ? table_ : build_table(setup, bounds);
   const Table& table = *own;
-  const std::vector<double>& floor = table.floor;
   const LowestBlocked& lowest = *table.lowest;
   const auto blocked = [&](std::size_t k) { return table.blocked(k); };
   const std::size_t logged_hit = table.logged_hit;
   const double t_last = setup.times.back();
+  // Samples up to the reaction (t_k ≤ t_react) replay the log; grids run hrt-major, so
+  // consecutive motions mostly share their reaction time and its first reacted sample.
+  double last_react = std::numeric_limits<double>::quiet_NaN();
+  std::size_t reacted = 0;
   for (std::size_t m = 0; m < n; ++m) {
     const ResponderMotion& motion = motions[m];
-    // Samples up to the reaction (t_k ≤ t_react) replay the log.
-    const std::size_t reacted = static_cast<std::size_t>(
-        std::upper_bound(setup.times.begin(), setup.times.end(), motion.t_react) -
-        setup.times.begin());
+    if (!same_bits(motion.t_react, last_react)) {
+      last_react = motion.t_react;
+      reacted = static_cast<std::size_t>(
+          std::upper_bound(setup.times.begin(), setup.times.end(), motion.t_react) -
+          setup.times.begin());
+    }
     if (logged_hit < reacted) {
       hits[m] = static_cast<int>(logged_hit);
       continue;
     }
     // From the first sample at which floor ≥ the final arclength on, it cannot hit.
     const double s_final = motion_s(motion, t_last, setup.s_logged.back());
-    const std::size_t end = static_cast<std::size_t>(
-        std::lower_bound(floor.begin() + static_cast<std::ptrdiff_t>(reacted),
-                         floor.begin() + static_cast<std::ptrdiff_t>(samples), s_final,
-                         [](double f, double s) { return f < s; }) -
-        floor.begin());
+    const std::size_t end = lowest.none_below(reacted, s_final);
     // After the reaction speed never grows, so s(t) ≤ s_ref + v_ref·(t − t_ref) from any
     // point (t_ref, s_ref, v_ref) of the motion: samples the line cannot reach are skipped.
     double t_ref = motion.t_react, s_ref = motion.s0, v_ref = motion.v0;
