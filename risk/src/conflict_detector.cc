@@ -437,7 +437,12 @@ void ConflictDetector::Impl::predict_along(std::uint32_t i, std::array<Aabb, kSl
   Pose* row = &poses[static_cast<std::size_t>(pose_row[i]) * row_size];
   const Agent& a = agents[i];
   row[0] = {a.p, a.u};
-  for (int k = 1; k <= last_sample; ++k) row[k] = pose_along(i, k * config.sample);
+  // pose_along at every sample, the segment searches walking ahead with the front.
+  PathWalker walk(roads[i], 2 * a.half_length);
+  for (int k = 1; k <= last_sample; ++k) {
+    const RoadPose p = walk.pose(roads[i].front + a.speed * (k * config.sample));
+    row[k] = {p.center, p.u};
+  }
   auto box_of = [&a](const Pose& p) {
     const double rx = std::min(a.half_length * std::abs(p.u.x()) + a.half_width * std::abs(p.u.y()),
                                a.radius) + kBoundSlack;

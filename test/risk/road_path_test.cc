@@ -77,6 +77,40 @@ TEST(RoadPath, OnACurveTheAxisIsTheChordFromRearToFront) {
   }
 }
 
+// The walker's poses against pose_on_path's, bit for bit, at non-decreasing fronts.
+void expect_walker_equals_pose_on_path(const RoadPath& path, double length,
+                                       const std::vector<double>& fronts) {
+  PathWalker walk(path, length);
+  for (double front : fronts) {
+    const RoadPose want = pose_on_path(path, front, length);
+    const RoadPose got = walk.pose(front);
+    ASSERT_EQ(got.center.x(), want.center.x()) << front;
+    ASSERT_EQ(got.center.y(), want.center.y()) << front;
+    ASSERT_EQ(got.u.x(), want.u.x()) << front;
+    ASSERT_EQ(got.u.y(), want.u.y()) << front;
+  }
+}
+
+// From behind the line's start, through every segment (steps smaller and larger than one),
+// to beyond its end.
+TEST(RoadPath, WalkerGivesPoseOnPathBitForBit) {
+  const Polyline l = left_turn_then_north(10, 50);
+  for (double step : {0.05, 0.7, 3.1}) {
+    std::vector<double> fronts;
+    for (double front = -6; front < l.arclength.back() + 8; front += step) fronts.push_back(front);
+    expect_walker_equals_pose_on_path(l.path(0), 4.5, fronts);
+  }
+}
+
+// A line folded back on itself: at front 12.25 the rear point (7.75) is the front point, and
+// both take the front segment's tangent.
+TEST(RoadPath, WalkerTakesTheTangentWhereTheLineFoldsBack) {
+  Polyline l;
+  for (const Vec2& p : {Vec2(0, 0), Vec2(10, 0), Vec2(0, 0), Vec2(-10, 0)}) l.add(p);
+  EXPECT_EQ(pose_on_path(l.path(0), 12.25, 4.5).u, Vec2(-1, 0));
+  expect_walker_equals_pose_on_path(l.path(0), 4.5, {1, 9, 12, 12.25, 12.25, 14, 25, 40});
+}
+
 // ---------------------------------------------------------------------------------------------
 // The detector with road information.
 

@@ -5,6 +5,7 @@
 // line, to the front (MSVehicle::getBoundingBox). On a curved junction lane this box turns
 // with the lane, where constant-yaw-rate prediction would run it off into the opposite lane.
 // World frame, metres.
+#include <cstddef>
 #include <span>
 
 #include "fraccol/risk/geometry.h"
@@ -50,5 +51,20 @@ struct RoadPose {
   Vec2 u;
 };
 RoadPose pose_on_path(const RoadPath& path, double front, double length);
+
+/// pose_on_path for fronts that never decrease (an agent's samples ahead at constant speed):
+/// each search for the front's and the rear's segment starts where the previous call's
+/// ended, so a row of poses along a path of n points costs O(n + samples), not a binary
+/// search per point. Bit for bit pose_on_path's result.
+class PathWalker {
+ public:
+  PathWalker(const RoadPath& path, double length) : path_(path), length_(length) {}
+  RoadPose pose(double front);
+
+ private:
+  const RoadPath& path_;
+  double length_;
+  std::size_t front_segment_ = 0, rear_segment_ = 0;
+};
 
 }  // namespace fraccol::risk
