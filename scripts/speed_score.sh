@@ -20,10 +20,14 @@ trap 'rm -rf "$work"' EXIT
 python3 "$root/scripts/make_speed_scenes.py" "$work"
 scenes=$work/scenes.csv
 # CPU seconds (user + system) of one command on core 0: on a shared, loaded machine the
-# wall time mostly measures the other users.
+# wall time mostly measures the other users. From getrusage of the finished child, to the
+# microsecond (/usr/bin/time prints hundredths, too coarse for a 0.14 s command).
 seconds() {
-  /usr/bin/time -f "%U %S" -o "$work/time" taskset -c 0 "$@" >/dev/null
-  awk '{print $1 + $2}' "$work/time"
+  python3 -c 'import resource, subprocess, sys
+cpu = lambda r: r.ru_utime + r.ru_stime
+before = cpu(resource.getrusage(resource.RUSAGE_CHILDREN))  # what Python itself started
+subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
+print(f"{cpu(resource.getrusage(resource.RUSAGE_CHILDREN)) - before:.6f}")' taskset -c 0 "$@"
 }
 declare -A times
 # One round of the four commands of binary $1, its times appended under prefix $2.
