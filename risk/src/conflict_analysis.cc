@@ -628,9 +628,7 @@ double unwrapped_heading(const Scene& s, int who, std::size_t k0, std::size_t k1
   double heading = 0;
   visit(heading);
   for (std::size_t k = k0; k < k1; ++k) {
-    // (wrap_angle returns ±0 as it is, and the sum never becomes −0: skipping it is exact.)
-    const double change = s.state(who, k + 1).heading - s.state(who, k).heading;
-    if (change != 0) heading += wrap_angle(change);
+    heading += wrap_angle(s.state(who, k + 1).heading - s.state(who, k).heading);
     visit(heading);
   }
   return heading;

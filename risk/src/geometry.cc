@@ -188,10 +188,10 @@ Overlap area_centroid(const Polygon& poly) {
 
 }  // namespace
 
-double wrap_angle(double angle) {
+double detail::wrap_angle_outside(double angle) {
   constexpr double kPi = std::numbers::pi;
-  // Angles in the hot paths are at most one turn off; remainder() handles the rest.
-  if (angle > -kPi && angle <= kPi) return angle;
+  // Angles in the hot paths are at most one turn off; remainder() handles the rest (pi
+  // itself too: remainder(pi, 2 pi) = pi exactly).
   if (angle > kPi && angle <= 3 * kPi) return angle - 2 * kPi;
   if (angle <= -kPi && angle > -3 * kPi) return angle + 2 * kPi;
   const double wrapped = std::remainder(angle, 2 * kPi);

@@ -58,8 +58,7 @@ void for_each_step(const std::vector<AgentState>& s, Visit visit) {
   double h = std::numeric_limits<double>::quiet_NaN();
   Vec2 u = Vec2::Zero();
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const double change = s[i + 1].heading - s[i].heading;
-    const double turn = change == 0 ? 0.0 : wrap_angle(change);
+    const double turn = wrap_angle(s[i + 1].heading - s[i].heading);
     if (const double mean = s[i].heading + turn / 2; mean != h) {
       h = mean;
       u = direction(h);

@@ -41,11 +41,8 @@ double slope_of_speed(const AgentState& a, const AgentState& b) {
   return (b.speed - a.speed) / (b.t - a.t);
 }
 
-// wrap_angle(b.heading − a.heading), bit for bit: wrap_angle returns ±0 as it is, and a log
-// on a straight road keeps its heading sample after sample, so the call is mostly skipped.
 double heading_change(const AgentState& a, const AgentState& b) {
-  const double change = b.heading - a.heading;
-  return change == 0 ? change : wrap_angle(change);
+  return wrap_angle(b.heading - a.heading);
 }
 
 double turn_rate(const AgentState& a, const AgentState& b) {

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -64,6 +65,39 @@ TEST(WrapAngle, MapsIntoHalfOpenInterval) {
   EXPECT_NEAR(wrap_angle(0.3 + 4 * pi), 0.3, 1e-14);
   EXPECT_DOUBLE_EQ(wrap_angle(pi), pi);
   EXPECT_DOUBLE_EQ(wrap_angle(-pi), pi);  // -pi is outside (-pi, pi]
+}
+
+// wrap_angle as it was before its inline in-range test: the reference for the one below.
+double plain_wrap_angle(double angle) {
+  if (angle > -pi && angle <= pi) return angle;
+  if (angle > pi && angle <= 3 * pi) return angle - 2 * pi;
+  if (angle <= -pi && angle > -3 * pi) return angle + 2 * pi;
+  const double wrapped = std::remainder(angle, 2 * pi);
+  return wrapped <= -pi ? wrapped + 2 * pi : wrapped;
+}
+
+TEST(WrapAngle, EqualsThePlainWrapBitForBit) {
+  std::vector<double> angles = {0.0, -0.0, std::numeric_limits<double>::denorm_min(),
+                                -std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN(), 1e300, -1e300};
+  // Each boundary of the branches, and the doubles next to it.
+  for (double edge : {pi, -pi, 3 * pi, -3 * pi, 2 * pi, -2 * pi}) {
+    double a = edge;
+    for (int i = 0; i < 3; ++i) a = std::nextafter(a, -10.0);
+    for (int i = 0; i < 7; ++i, a = std::nextafter(a, 10.0)) angles.push_back(a);
+  }
+  std::mt19937 rng(14);
+  for (double scale : {1e-300, 1e-9, 1.0, pi, 4.0, 10.0, 1e3, 1e9}) {
+    std::uniform_real_distribution<double> u(-scale, scale);
+    for (int i = 0; i < 20000; ++i) angles.push_back(u(rng));
+  }
+  for (double a : angles) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(wrap_angle(a)),
+              std::bit_cast<std::uint64_t>(plain_wrap_angle(a)))
+        << a;
+  }
 }
 
 TEST(Cross, IsZComponent) {

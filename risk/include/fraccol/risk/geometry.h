@@ -2,6 +2,8 @@
 // Planar geometry of agent footprints: oriented boxes, their overlap, and the contact
 // configuration (point and normal) at first contact. World frame, metres, radians CCW from +x.
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 #include <Eigen/Core>
@@ -14,8 +16,18 @@ using Vec2 = Eigen::Vector2d;
 /// apart after the rounding of a rotation. Far below any footprint scale. [m]
 inline constexpr double kTouchTolerance = 1e-9;
 
-/// Angle wrapped to (-pi, pi].
-double wrap_angle(double angle);
+namespace detail {
+/// wrap_angle of an angle outside (-pi, pi), or NaN.
+double wrap_angle_outside(double angle);
+}  // namespace detail
+
+/// Angle wrapped to (-pi, pi]. Inline for the common case, an angle strictly inside (a heading
+/// change between two samples, ±0 included), which it returns as it is without a call; ±pi
+/// and the rest go to the call.
+inline double wrap_angle(double angle) {
+  if (std::abs(angle) < std::numbers::pi) return angle;
+  return detail::wrap_angle_outside(angle);
+}
 /// Unit vector of `heading`.
 Vec2 direction(double heading);
 /// z-component of the 2-D cross product a × b.
