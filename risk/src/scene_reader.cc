@@ -152,7 +152,18 @@ class PlainRowReader {
   /// `cell_column`: the column of each cell in file order.
   explicit PlainRowReader(std::vector<SceneColumn> cell_column)
       : cell_column_(std::move(cell_column)), cell_end_(cell_column_.size()),
-        previous_end_(cell_column_.size()) {}
+        previous_end_(cell_column_.size()) {
+    for (std::size_t c = 0; c < cell_column_.size(); ++c) {
+      const SceneColumn column = cell_column_[c];
+      if (column != kT && column != kX && column != kY && column != kHeading && column != kSpeed) {
+        agent_cells_ |= std::uint64_t{1} << c;
+      }
+    }
+  }
+
+  /// After a read that returned true: whether the row's scene id, agent id, type and
+  /// dimensions (every cell but the sample's) are the previous row's, kept unread.
+  bool same_agent() const { return same_agent_; }
 
   /// Reads `line` into `out`, which holds the row read before it (by read or by
   /// parse_scene_row); false, with `out` to be read again, for a row of another shape.
@@ -162,6 +173,7 @@ class PlainRowReader {
     // `stop`, or the line's end); the others are the previous row's, at the same place from
     // the line's start (those before) or its end (those after).
     std::size_t first = 0, stop = cells, from = 0, until = line.size();
+    same_agent_ = false;
     if (std::exchange(previous_valid_, false)) {
       const std::string_view previous = previous_line_;
       const std::size_t prefix = common_prefix(line, previous);
@@ -172,6 +184,8 @@ class PlainRowReader {
       while (stop < cells && previous.size() - previous_end_[stop - 1] > suffix) ++stop;
       from = first == 0 ? 0 : previous_end_[first - 1] + 1;
       if (stop < cells) until = line.size() - (previous.size() - previous_end_[stop - 1]);
+      const std::uint64_t kept = ((std::uint64_t{1} << first) - 1) | ~((std::uint64_t{1} << stop) - 1);
+      same_agent_ = (agent_cells_ & ~kept) == 0;
       for (std::size_t c = 0; c < first; ++c) cell_end_[c] = previous_end_[c];
       for (std::size_t c = stop; c < cells; ++c) {
         cell_end_[c] = previous_end_[c] + line.size() - previous.size();  // modulo 2^64
@@ -182,7 +196,8 @@ class PlainRowReader {
       if (first == stop) return from == until + 1 && keep(line);
       if (until < from) return false;
     }
-    if (std::memchr(line.data() + from, '"', until - from) != nullptr) return false;
+    // (A quote in the part read leaves some cell not of the common shape: a number stops at
+    // it, short of its comma, and read_cell refuses a text that holds one.)
     const char* const begin = line.data();
     const char* const end = begin + until;
     const char* p = begin + from;
@@ -218,7 +233,7 @@ class PlainRowReader {
       const void* comma = std::memchr(p, ',', static_cast<std::size_t>(end - p));
       const char* const stop = comma ? static_cast<const char*>(comma) : end;
       const std::string_view text(p, static_cast<std::size_t>(stop - p));
-      if (text.empty()) return nullptr;
+      if (text.empty() || text.find('"') != std::string_view::npos) return nullptr;
       if (column == kAgentType) {
         const std::optional<AgentType> type = parse_agent_type(text);
         if (!type) return nullptr;
@@ -256,6 +271,8 @@ class PlainRowReader {
   std::string previous_line_;              ///< the last line read, while previous_valid_
   std::vector<std::size_t> previous_end_;  ///< where each of its cells ends
   bool previous_valid_ = false;
+  std::uint64_t agent_cells_ = 0;  ///< the cells (bit c: cell c) that describe the agent
+  bool same_agent_ = false;        ///< see same_agent()
 };
 
 std::string mass_text(std::optional<double> mass) {
@@ -278,19 +295,23 @@ class SceneBuilder {
       : file_(std::move(file)), id_(first.scene_id), first_line_(first.line),
         samples_hint_(samples_hint) {}
 
-  void add(const SceneRow& row) {
-    AgentBuilder* agent = find(row.agent_id);
+  // `same_agent`: the row's agent cells are, as text, those of the row added before it (as
+  // PlainRowReader::same_agent tells), so it is that row's agent and passes check_constant.
+  void add(const SceneRow& row, bool same_agent) {
+    AgentBuilder* agent = same_agent ? &agents_[last_] : find(row.agent_id);
     if (agent == nullptr) {
       agents_.push_back({Trajectory{row.agent_id, row.type, row.length, row.width, row.mass, {}},
                          row.line, row.line});
       agents_.back().trajectory.samples.reserve(samples_hint_);
       agents_.back().trajectory.samples.push_back(row.state);
+      last_ = agents_.size() - 1;
       return;
     }
-    check_constant(*agent, row);
+    if (!same_agent) check_constant(*agent, row);
     check_time(*agent, row);
     agent->trajectory.samples.push_back(row.state);
     agent->last_line = row.line;
+    last_ = static_cast<std::size_t>(agent - agents_.data());
   }
 
   Scene finish() && {
@@ -371,6 +392,7 @@ class SceneBuilder {
   std::size_t first_line_;
   std::size_t samples_hint_;
   std::vector<AgentBuilder> agents_;
+  std::size_t last_ = 0;  ///< the agent of the row added last
 };
 
 // ---- META.csv ----
@@ -493,12 +515,14 @@ struct SceneReader::Impl {
         reader(stream, name),
         header(csv::read_header(reader, kSceneColumns, "file is empty: no header and no scenes")) {}
 
-  // The next row parsed into `row`; false at end of input.
+  // The next row parsed into `row`, and `same_agent` set; false at end of input.
   bool read_row() {
     std::string_view line;
     if (!reader.next_line(line)) return false;
+    same_agent = false;
     if (plain.read(line, row)) {
       row.line = reader.line();
+      same_agent = plain.same_agent();
     } else {
       reader.split(record);
       parse_scene_row(csv::Row(header, record), row);
@@ -521,6 +545,7 @@ struct SceneReader::Impl {
   PlainRowReader plain{columns_of_cells()};
   csv::Record record;  ///< reused for every row, as is `row`
   SceneRow row;
+  bool same_agent = false;  ///< PlainRowReader::same_agent of `row`
   bool pending = false;  ///< `row` is the first row of the next scene, already read
   std::size_t samples_hint = 0;  ///< the previous scene's longest log (SceneBuilder)
   std::unordered_map<std::string, std::size_t> finished;  ///< scene id → its first line
@@ -551,9 +576,9 @@ std::optional<Scene> SceneReader::next() {
   const std::size_t first_line = row.line;
   const std::string id = row.scene_id;
   do {
-    builder.add(row);
+    builder.add(row, s.same_agent);
     s.pending = s.read_row();
-  } while (s.pending && row.scene_id == id);
+  } while (s.pending && (s.same_agent || row.scene_id == id));
   Scene scene = std::move(builder).finish();
   s.samples_hint = std::max(scene.agents[0].samples.size(), scene.agents[1].samples.size());
   s.finished.emplace(id, first_line);

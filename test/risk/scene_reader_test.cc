@@ -599,6 +599,26 @@ TEST(SceneReader, RejectsLengthChangingWithinAgent) {
                      3, "length", {"agent 'a'", "length 4.6 differs from 4.5 given on line 2"});
 }
 
+// After rows that repeat an agent's cells (read as the previous row's, unread), a change is
+// still seen, and so is a quote in a cell read anew.
+TEST(SceneReader, RejectsLengthChangingAfterRowsThatRepeatIt) {
+  expect_scene_error(kHeader,
+                     {"s,a,passenger,0,0,0,0,1,4.5,2", "s,a,passenger,1,0,0,0,1,4.5,2",
+                      "s,a,passenger,2,0,0,0,1,4.5,2", "s,a,passenger,3,0,0,0,1,4.6,2",
+                      "s,b,passenger,0,9,0,0,1,4,2"},
+                     5, "length", {"agent 'a'", "length 4.6 differs from 4.5 given on line 2"});
+}
+
+TEST(SceneReader, RejectsAQuoteInsideACellAfterPlainRows) {
+  for (const char* row : {"s,a\"x,passenger,2,0,0,0,1,4,2", "s,a,passenger,2,0,0\",0,1,4,2",
+                          "s,a,passenger,2,0,0,0\",1,4,2"}) {
+    expect_scene_error(kHeader,
+                       {"s,a,passenger,0,0,0,0,1,4,2", "s,a,passenger,1,0,0,0,1,4,2", row,
+                        "s,b,passenger,0,9,0,0,1,4,2"},
+                       4, "", {"stray quote inside an unquoted cell"});
+  }
+}
+
 TEST(SceneReader, RejectsWidthChangingWithinAgent) {
   expect_scene_error(kHeader,
                      {"s,a,passenger,0,0,0,0,1,4,2", "s,a,passenger,1,0,0,0,1,4,1.9",
