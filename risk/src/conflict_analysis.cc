@@ -345,16 +345,18 @@ class PathLine {
     // Points closer than this add no direction information and make segments degenerate.
     constexpr double kMinSpacing = 1e-3;  // [m]
     points_.reserve(x.samples.size());
-    for (const AgentState& s : x.samples) {
-      const Vec2 p = position(s);
-      if (points_.empty() || (p - points_.back()).norm() > kMinSpacing) points_.push_back(p);
-    }
-    pieces_.reserve(points_.size());
-    for (std::size_t i = 1; i < points_.size(); ++i) {
-      const Vec2 seg = points_[i] - points_[i - 1];
-      // Eigen's normalized() is seg / norm() where the norm is not 0, as here (> kMinSpacing).
+    pieces_.reserve(x.samples.size());
+    points_.push_back(position(x.samples.front()));
+    for (std::size_t i = 1; i < x.samples.size(); ++i) {
+      const Vec2 p = position(x.samples[i]);
+      // The gap to the last point kept is the piece it ends, if it is kept. Eigen's
+      // normalized() is seg / norm() where the norm is not 0, as here (> kMinSpacing).
+      const Vec2 seg = p - points_.back();
       const double length = seg.norm();
-      pieces_.push_back({points_[i - 1], seg / length, length});
+      if (length > kMinSpacing) {
+        pieces_.push_back({points_.back(), seg / length, length});
+        points_.push_back(p);
+      }
     }
     measure_straightness();
     for (std::size_t b = 0; b < pieces_.size(); b += kBlock) {
