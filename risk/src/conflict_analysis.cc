@@ -170,6 +170,14 @@ std::size_t arg_max(std::size_t from, std::size_t to, F f) {
 
 Vec2 position(const AgentState& s) { return {s.x, s.y}; }
 
+// Equal bit for bit (−0 is not +0): what lets a value computed from them be reused exactly.
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool same_bits(const Vec2& a, const Vec2& b) {
+  return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y());
+}
+
 bool logged_at(const Trajectory& x, double t) {
   constexpr double kSlack = 1e-9;  // [s] grid times are sums of steps
   return t >= x.t_begin() - kSlack && t <= x.t_end() + kSlack;
@@ -199,8 +207,7 @@ GridSeries grid_series(const Trajectory& x, const Grid& grid) {
   for (std::size_t k = 0; k < grid.size; ++k) {
     // A log that keeps its heading (a straight road) needs one sine and cosine.
     const double h = g.state[k].heading;
-    const bool same = k > 0 && std::bit_cast<std::uint64_t>(h) ==
-                                   std::bit_cast<std::uint64_t>(g.state[k - 1].heading);
+    const bool same = k > 0 && same_bits(h, g.state[k - 1].heading);
     g.u[k] = same ? g.u[k - 1] : direction(h);
     g.logged[k] = logged_at(x, times[k]);
   }
@@ -225,6 +232,22 @@ FramedBox box_of(const Trajectory& x, const AgentState& s, const Vec2& u, double
 // uses; the TTC itself is never needed.
 enum class TtcBand { kContact, kBelowOnset, kBelowReaction, kAbove };
 
+// The summed half extents of the boxes of `a` (heading vector ua) and `b` (ub) along each of
+// the face normals ua, ua⊥, ub, ub⊥, less kTouchTolerance: sizes and headings alone fix them.
+using FaceReach = std::array<double, 4>;
+
+FaceReach face_reach(const Trajectory& a, const Vec2& ua, const Trajectory& b, const Vec2& ub) {
+  const std::array<Vec2, 4> axes = {ua, Vec2(-ua.y(), ua.x()), ub, Vec2(-ub.y(), ub.x())};
+  FaceReach q;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec2& ax = axes[k];
+    q[k] = 0.5 * (a.length * std::abs(ua.dot(ax)) + a.width * std::abs(ua.x() * ax.y() - ua.y() * ax.x()) +
+                  b.length * std::abs(ub.dot(ax)) + b.width * std::abs(ub.x() * ax.y() - ub.y() * ax.x())) -
+           kTouchTolerance;
+  }
+  return q;
+}
+
 // The TTC of the boxes at one instant as the analysis defines it: the first overlap over
 // kTtcHorizon on the kTtcStep grid (tau_i = i·kTtcStep), refined by 12 bisections so that
 // thresholds on it are not biased by the sampling step. ttc < T follows from the first
@@ -237,9 +260,10 @@ enum class TtcBand { kContact, kBelowOnset, kBelowReaction, kAbove };
 // boxes_overlap) is decided by boxes_overlap itself, so the result is the stepping one's.
 class TtcAtInstant {
  public:
+  /// `q`: face_reach(a, ua, b, ub).
   TtcAtInstant(const Trajectory& a, const AgentState& sa, const Vec2& ua, const Trajectory& b,
-               const AgentState& sb, const Vec2& ub)
-      : a_(a), b_(b), sa_(sa), sb_(sb), ua_(ua), ub_(ub) {
+               const AgentState& sb, const Vec2& ub, const FaceReach& q)
+      : a_(a), b_(b), sa_(sa), sb_(sb), ua_(ua), ub_(ub), q_(q) {
     const Vec2 va = ua * sa.speed;
     const Vec2 vb = ub * sb.speed;
     const Vec2 d = position(sb) - position(sa);
@@ -253,9 +277,6 @@ class TtcAtInstant {
       const Vec2& ax = axes[k];
       g_[k] = d.dot(ax);
       r_[k] = r.dot(ax);
-      q_[k] = 0.5 * (a.length * std::abs(ua.dot(ax)) + a.width * std::abs(ua.x() * ax.y() - ua.y() * ax.x()) +
-                     b.length * std::abs(ub.dot(ax)) + b.width * std::abs(ub.x() * ax.y() - ub.y() * ax.x())) -
-              kTouchTolerance;
     }
   }
 
@@ -328,7 +349,8 @@ class TtcAtInstant {
   const AgentState& sb_;
   const Vec2& ua_;
   const Vec2& ub_;
-  std::array<double, 4> g_{}, r_{}, q_{};
+  std::array<double, 4> g_{}, r_{};
+  FaceReach q_;
   double eps_ = 0;
 };
 
@@ -538,6 +560,13 @@ struct Scene {
   // Per agent, computed on first use: the rules ask for them several times.
   mutable std::array<std::optional<Turn>, 2> turn;                            // turn_of
   mutable std::array<std::optional<std::optional<std::size_t>>, 2> entry;  // corridor_entry
+  // The face reach of the last instant ttc_at was asked for, and its heading vectors.
+  struct Reach {
+    Vec2 ua, ub;
+    FaceReach q;
+    bool valid = false;
+  };
+  mutable Reach reach;
 
   const Trajectory& at(int i) const { return *agent[static_cast<std::size_t>(i)]; }
   const GridSeries& on_grid(int i) const { return series[static_cast<std::size_t>(i)]; }
@@ -559,7 +588,14 @@ struct Scene {
     return offset;
   }
   TtcAtInstant ttc_at(std::size_t k) const {
-    return TtcAtInstant(at(0), state(0, k), on_grid(0).u[k], at(1), state(1, k), on_grid(1).u[k]);
+    const Vec2& ua = on_grid(0).u[k];
+    const Vec2& ub = on_grid(1).u[k];
+    // Logs that keep their headings (straight roads) keep their face reach: computed again
+    // only when a heading vector changes (bit for bit).
+    if (!reach.valid || !same_bits(ua, reach.ua) || !same_bits(ub, reach.ub)) {
+      reach = {ua, ub, face_reach(at(0), ua, at(1), ub), true};
+    }
+    return TtcAtInstant(at(0), state(0, k), ua, at(1), state(1, k), ub, reach.q);
   }
   TtcBand ttc_band(std::size_t k) const {
     if (!both_logged(k)) return TtcBand::kAbove;  // the TTC is infinite outside a log
@@ -591,7 +627,7 @@ std::size_t closest_approach(const Scene& s, std::size_t from) {
 Scene make_scene(const Trajectory& a, const Trajectory& b) {
   const Grid grid = make_grid(a, b);
   Scene s{{&a, &b}, {PathLine(a), PathLine(b)}, grid,
-          {grid_series(a, grid), grid_series(b, grid)}, 0, 0, 0, std::nullopt, {}, {}, {}};
+          {grid_series(a, grid), grid_series(b, grid)}, 0, 0, 0, std::nullopt, {}, {}, {}, {}};
   // Onset: the first TTC below kOnsetTtc; the first below kReactionTtc comes no later.
   std::optional<std::size_t> onset;
   for (std::size_t k = 0; k < s.grid.size && !onset; ++k) {
