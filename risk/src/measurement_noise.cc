@@ -50,9 +50,9 @@ std::vector<double> unwrapped_headings(const std::vector<AgentState>& s) {
   return h;
 }
 
-// Each step i → i + 1 to `visit(d, u, turn)`: its displacement d, the unit vector u of its
-// mean heading and the wrapped heading change `turn` (one sine and cosine while the mean
-// heading repeats, as it does on a straight road).
+// Each step i → i + 1 to `visit(d, u, turn, i)` until it returns false: its displacement d,
+// the unit vector u of its mean heading and the wrapped heading change `turn` (one sine and
+// cosine while the mean heading repeats, as it does on a straight road).
 template <class Visit>
 void for_each_step(const std::vector<AgentState>& s, Visit visit) {
   double h = std::numeric_limits<double>::quiet_NaN();
@@ -63,11 +63,18 @@ void for_each_step(const std::vector<AgentState>& s, Visit visit) {
       h = mean;
       u = direction(h);
     }
-    visit(Vec2(s[i + 1].x - s[i].x, s[i + 1].y - s[i].y), u, turn, i);
+    if (!visit(Vec2(s[i + 1].x - s[i].x, s[i + 1].y - s[i].y), u, turn, i)) return;
   }
 }
 
-// Each straight step's displacement sideways of its mean heading, to `visit`: the steps that
+// Whether more than half of the votes can still be ayes, `ayes` of `votes` cast and at most
+// `left` to come: the count of a log's steps that says yes or no is decided once it is not.
+bool majority_open(std::size_t ayes, std::size_t votes, std::size_t left) {
+  return ayes + left > (votes + left) / 2;  // the most ayes there can be, against their half
+}
+
+// Each straight step's displacement sideways of its mean heading, to `visit(sideways, left)`
+// (left: the steps of the log after it) until it returns false: the steps that
 // turn by at most kStraightStep. A simulator moves a vehicle along its heading — on a
 // straight step by exactly nothing sideways, whatever its speed or its lane's length
 // scaling — but for the jump of a lane change, rare enough for the median; a bend is left
@@ -76,10 +83,10 @@ void for_each_step(const std::vector<AgentState>& s, Visit visit) {
 template <class Visit>
 std::size_t sideways_steps(const std::vector<AgentState>& s, Visit visit) {
   std::size_t steps = 0;
-  for_each_step(s, [&](const Vec2& d, const Vec2& u, double turn, std::size_t) {
-    if (std::abs(turn) > kStraightStep) return;
-    visit(std::abs(u.x() * d.y() - u.y() * d.x()));
+  for_each_step(s, [&](const Vec2& d, const Vec2& u, double turn, std::size_t i) {
+    if (std::abs(turn) > kStraightStep) return true;
     ++steps;
+    return visit(std::abs(u.x() * d.y() - u.y() * d.x()), s.size() - 2 - i);
   });
   return steps;
 }
@@ -88,7 +95,11 @@ std::size_t sideways_steps(const std::vector<AgentState>& s, Visit visit) {
 // straight steps.
 std::optional<double> kinematic_noise(const std::vector<AgentState>& s) {
   std::vector<double> sideways;
-  if (sideways_steps(s, [&](double d) { sideways.push_back(d); }) < kMinSteps) return std::nullopt;
+  const auto keep = [&](double d, std::size_t) {
+    sideways.push_back(d);
+    return true;
+  };
+  if (sideways_steps(s, keep) < kMinSteps) return std::nullopt;
   return 1.4826 * median(std::move(sideways)) / std::sqrt(2.0);
 }
 
@@ -96,8 +107,12 @@ std::optional<double> kinematic_noise(const std::vector<AgentState>& s) {
 // straight steps move sideways by more than the median that σ̂ = kNoisyPosition means.
 bool moves_sideways(const std::vector<AgentState>& s) {
   constexpr double kMedian = kNoisyPosition * 1.4142135623730951 / 1.4826;
-  std::size_t above = 0;
-  const std::size_t steps = sideways_steps(s, [&](double d) { above += d > kMedian; });
+  std::size_t above = 0, steps = 0;
+  // (Stopped once decided: then above <= steps / 2, and the answer is no either way.)
+  sideways_steps(s, [&](double d, std::size_t left) {
+    above += d > kMedian;
+    return majority_open(above, ++steps, left);
+  });
   return steps >= kMinSteps && above > steps / 2;
 }
 
@@ -184,9 +199,9 @@ std::optional<double> heading_disagreement(const Trajectory& x, double threshold
   const auto steps = [&](double moving, auto visit) {
     std::size_t n = 0;
     for_each_step(s, [&](const Vec2& d, const Vec2& u, double, std::size_t i) {
-      if (d.squaredNorm() < moving * moving) return;
-      visit(d, s[i].speed + s[i + 1].speed < 0 ? Vec2(-u) : u);
+      if (d.squaredNorm() < moving * moving) return true;
       ++n;
+      return visit(d, s[i].speed + s[i + 1].speed < 0 ? Vec2(-u) : u, s.size() - 2 - i);
     });
     return n;
   };
@@ -194,9 +209,12 @@ std::optional<double> heading_disagreement(const Trajectory& x, double threshold
   const double cos_threshold = std::cos(threshold);
   const auto disagrees = [&](double moving) {
     std::size_t beyond = 0;
-    const std::size_t n = steps(moving, [&](const Vec2& d, const Vec2& u) {
+    std::size_t seen = 0;
+    // (Stopped once decided: then beyond <= n / 2, and the answer is no either way.)
+    const std::size_t n = steps(moving, [&](const Vec2& d, const Vec2& u, std::size_t left) {
       const double along = d.dot(u);  // beyond: along < cos·|d|, without the square root
       beyond += along < 0 || along * along < cos_threshold * cos_threshold * d.squaredNorm();
+      return majority_open(beyond, ++seen, left);
     });
     return n >= kMinSteps && beyond > n / 2;
   };
@@ -206,8 +224,9 @@ std::optional<double> heading_disagreement(const Trajectory& x, double threshold
   const double moving = std::max(kMovingStep, 10 * estimate_noise(x).position);
   if (!disagrees(moving)) return std::nullopt;
   std::vector<double> angles;
-  steps(moving, [&](const Vec2& d, const Vec2& u) {
+  steps(moving, [&](const Vec2& d, const Vec2& u, std::size_t) {
     angles.push_back(std::atan2(std::abs(u.x() * d.y() - u.y() * d.x()), d.dot(u)));
+    return true;
   });
   return median(std::move(angles));
 }

@@ -245,5 +245,24 @@ TEST(MeasurementNoise, AHeadingThatIsNotTheDirectionOfTravelIsFound) {
   EXPECT_FALSE(heading_disagreement(reversing, k30).has_value());
 }
 
+// The counts that decide both checks stop once the rest of a log cannot change the answer, so
+// a log whose first steps say no and whose later ones, more of them, say yes is still a yes.
+TEST(MeasurementNoise, BothChecksCountTheStepsThatComeLate) {
+  constexpr std::size_t kClean = 60;  // of 161 samples
+  Trajectory noisy = manoeuvring_car();
+  const Trajectory shaken = with_noise(noisy, 0.2, 0, 0, 3);
+  for (std::size_t i = kClean; i < noisy.samples.size(); ++i) noisy.samples[i] = shaken.samples[i];
+  EXPECT_TRUE(denoised_for_analysis(noisy).has_value());
+  Trajectory early = manoeuvring_car();  // the other way round: the noisy steps are fewer
+  for (std::size_t i = 0; i < kClean; ++i) early.samples[i] = shaken.samples[i];
+  EXPECT_FALSE(denoised_for_analysis(early).has_value());
+  // A heading off its travel from the 40th sample on, of the car's 98 moving steps.
+  Trajectory turned = manoeuvring_car();
+  for (std::size_t i = 40; i < turned.samples.size(); ++i) {
+    turned.samples[i].heading = wrap_angle(turned.samples[i].heading + 40 * kPi / 180);
+  }
+  EXPECT_TRUE(heading_disagreement(turned, 30 * kPi / 180).has_value());
+}
+
 }  // namespace
 }  // namespace fraccol::risk
