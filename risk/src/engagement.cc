@@ -21,7 +21,7 @@ FramedBox moved(FramedBox box, const Vec2& shift) {
 // Face normals weighted by the separation along each a travel `back` before first touch.
 std::optional<Vec2> approach_normal(const FramedBox& a, const FramedBox& b, const Vec2& back) {
   Vec2 sum = Vec2::Zero();
-  for (const FacePenetration& f : face_penetrations(a, moved(b, -back))) {
+  for (const FacePenetration& f : face_separations(a, moved(b, -back))) {
     if (f.depth < 0) sum += -f.depth * f.normal;
   }
   const double norm = sum.norm();
@@ -34,6 +34,11 @@ std::optional<Vec2> approach_normal(const FramedBox& a, const FramedBox& b, cons
 std::optional<Engagement> engagement(const FramedBox& a, const FramedBox& b,
                                      const Vec2& relative_velocity) {
   if (!boxes_overlap(a, b)) return std::nullopt;  // as box_contact: touching is not overlapping
+  return engagement_of_overlapping(a, b, relative_velocity);
+}
+
+Engagement engagement_of_overlapping(const FramedBox& a, const FramedBox& b,
+                                     const Vec2& relative_velocity) {
   const double speed = relative_velocity.norm();
   if (speed > kStillSpeed) {
     const Vec2 travel = kEngagementTravel / speed * relative_velocity;

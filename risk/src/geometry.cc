@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -110,33 +111,64 @@ struct Polygon {
   std::size_t n = 0;
 };
 
+// What a Sutherland–Hodgman pass emits for an n-gon whose vertices inside the half-plane are
+// the bits of `inside`: in order, vertex i when it is inside, then the crossing of the edge
+// from vertex i to the next when that edge changes side; no more than the 8 vertices a
+// Polygon holds. Entry k is vertex from[k] when to[k] == from[k], else that crossing.
+struct Emission {
+  std::uint8_t count = 0;
+  std::array<std::uint8_t, 8> from{}, to{};
+};
+constexpr Emission emission(std::size_t n, unsigned inside) {
+  Emission e;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const bool in = (inside >> i & 1u) != 0, next_in = (inside >> j & 1u) != 0;
+    if (in && e.count < e.from.size()) {
+      e.from[e.count] = e.to[e.count] = static_cast<std::uint8_t>(i);
+      ++e.count;
+    }
+    if (in != next_in && e.count < e.from.size()) {
+      e.from[e.count] = static_cast<std::uint8_t>(i);
+      e.to[e.count] = static_cast<std::uint8_t>(j);
+      ++e.count;
+    }
+  }
+  return e;
+}
+// Every emission of subjects up to six vertices (nearly all of them; 4 KiB), looked up
+// instead of walking the vertices and testing their sides again.
+constexpr std::size_t kTabulated = 6;
+constexpr auto kEmissions = [] {
+  std::array<std::array<Emission, 1u << kTabulated>, kTabulated + 1> table{};
+  for (std::size_t n = 0; n <= kTabulated; ++n) {
+    for (unsigned inside = 0; inside < 1u << n; ++inside) table[n][inside] = emission(n, inside);
+  }
+  return table;
+}();
+
 // Sutherland–Hodgman: clips `subject` by the half-plane left of the directed edge p→q.
 // Each vertex's side is computed once (the two edges at a vertex share it); a subject
 // wholly inside or wholly outside is not copied (`out` is then left as it was).
 enum class Clip { kInside, kOutside, kClipped };
 Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
   const Vec2 edge = q - p;
+  const std::size_t n = subject.n;
   std::array<double, 8> side;
-  bool all_in = true, any_in = false;
-  for (std::size_t i = 0; i < subject.n; ++i) {
+  unsigned inside = 0;
+  for (std::size_t i = 0; i < n; ++i) {
     side[i] = cross(edge, subject.v[i] - p);
-    all_in = all_in && side[i] >= 0;
-    any_in = any_in || side[i] >= 0;
+    inside |= static_cast<unsigned>(side[i] >= 0) << i;
   }
-  if (all_in) return Clip::kInside;
-  if (!any_in) return Clip::kOutside;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < subject.n; ++i) {
-    const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
+  if (inside == (1u << n) - 1) return Clip::kInside;
+  if (inside == 0) return Clip::kOutside;
+  const Emission e = n <= kTabulated ? kEmissions[n][inside] : emission(n, inside);
+  for (std::size_t k = 0; k < e.count; ++k) {
+    const std::size_t i = e.from[k], j = e.to[k];
     const Vec2& cur = subject.v[i];
-    const double sc = side[i];
-    const double sn = side[j];
-    if (sc >= 0 && n < out.v.size()) out.v[n++] = cur;
-    if ((sc >= 0) != (sn >= 0) && n < out.v.size()) {
-      out.v[n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
-    }
+    out.v[k] = i == j ? cur : Vec2(cur + (side[i] / (side[i] - side[j])) * (subject.v[j] - cur));
   }
-  out.n = n;
+  out.n = e.count;
   return Clip::kClipped;
 }
 
@@ -252,6 +284,21 @@ Overlap box_overlap(const FramedBox& a, const FramedBox& b) {
   std::array<Polygon, 2> buffers;
   const Polygon& poly = intersection_polygon(a, b, buffers);
   return poly.n < 3 ? Overlap{} : area_centroid(poly);
+}
+
+// The axes as they are: reversing an axis exactly swaps its two pushes, and where the smaller
+// is negative the other is positive (b's projection lies wholly beyond a's on one side), so
+// both orientations pick the same normal and depth; only a tie, which needs a depth ≥ 0, could
+// pick the opposite normal.
+std::array<FacePenetration, 4> face_separations(const FramedBox& a, const FramedBox& b) {
+  const FaceAxes f = face_axes(a.box, a.u, b.box, b.u);
+  std::array<FacePenetration, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Push p = push(f.axis[i], a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
+    out[i] = p.forward <= p.backward ? FacePenetration{f.axis[i], p.forward}
+                                     : FacePenetration{-f.axis[i], p.backward};
+  }
+  return out;
 }
 
 std::array<FacePenetration, 4> face_penetrations(const FramedBox& a, const FramedBox& b) {

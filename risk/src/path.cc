@@ -99,14 +99,14 @@ PathPose Path::pose_at(double s) const {
   return PathPose{seg.start + (s - seg.s0) * seg.direction, seg.heading};
 }
 
-double Path::curvature_at(double s) const {
+double Path::curvature_at(double s, std::size_t near) const {
   // Midpoint of segment j's logged part (the last segment is logged up to the last point).
   const auto mid = [&](std::size_t j) {
     const PathSegment& seg = segments_[j];
     const double end = j + 1 == segments_.size() ? std::max(seg.s0, point_s_.back()) : seg.s1;
     return 0.5 * (seg.s0 + end);
   };
-  const std::size_t j = segment_index(s);
+  const std::size_t j = segment_index(s, near);
   std::size_t a = j;  // κ on (mid(a), mid(a + 1))
   if (s < mid(j)) {
     if (j == 0) return 0;

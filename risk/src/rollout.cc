@@ -133,6 +133,7 @@ struct ContactInstant {
   double initiator_yaw_rate;
   double s_logged;
   std::size_t segment;  ///< a responder segment near the contact, for segment_near
+  bool overlapping;     ///< the refinement found the boxes there to overlap (boxes_overlap)
 };
 
 // First contact in (times[k−1], times[k]], given g(times[k−1]) ≥ 0 > g(times[k]): regula
@@ -148,7 +149,8 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
             setup.initiator_speeds[0],
             setup.conflict->initiator.yaw_rate_at(t),
             setup.s_logged[0],
-            setup.path.segments().size()};  // none
+            setup.path.segments().size(),  // none
+            false};                         // not tested
   }
   constexpr double kPenetrationTolerance = 1e-4;  // [m]
   const SampleInterval interval(setup, k);
@@ -156,6 +158,8 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
   std::size_t segment = setup.path.segments().size();  // none yet
   double g_lo = overlap_margin(setup, interval, motion, lo, segment);
   double g_hi = overlap_margin(setup, interval, motion, hi, segment);
+  // g_hi's sign as evaluated (the Illinois halving could round a tiny one to zero).
+  bool overlapping = g_hi < 0;
   int side = 0;
   while (hi - lo > setup.tolerance && g_hi < -kPenetrationTolerance) {
     double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
@@ -164,6 +168,7 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
     if (g < 0) {
       hi = t;
       g_hi = g;
+      overlapping = true;
       if (side == -1) g_lo *= 0.5;
       side = -1;
     } else {
@@ -173,8 +178,13 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
       side = 1;
     }
   }
-  return {hi,        interval.initiator(hi), interval.initiator_speed(hi),
-          interval.initiator_yaw_rate(), interval.s_logged(hi), segment};
+  return {hi,
+          interval.initiator(hi),
+          interval.initiator_speed(hi),
+          interval.initiator_yaw_rate(),
+          interval.s_logged(hi),
+          segment,
+          overlapping};
 }
 
 }  // namespace
@@ -247,11 +257,16 @@ RolloutOutcome resolve_outcome(const RolloutSetup& setup, const ResponderMotion&
                          c.initiator_speed * c.initiator.u, c.initiator_yaw_rate,
                          setup.initiator_body};
   // Sliding along its path, the responder turns at the path's curvature times its speed.
-  const double yaw_rate = v * setup.path.curvature_at(s);
+  const double yaw_rate = v * setup.path.curvature_at(s, segment);
   const CollidingAgent b{setup.conflict->responder.type, responder.box, v * responder.u, yaw_rate,
                          setup.responder_body};
-  const CollisionSeverity cs =
-      assess_collision(a, b, engagement(c.initiator, responder, b.velocity - a.velocity), severity);
+  // The boxes are the ones the refinement's last overlapping evaluation tested.
+  const Vec2 relative_velocity = b.velocity - a.velocity;
+  const CollisionSeverity cs = assess_collision(
+      a, b,
+      c.overlapping ? engagement_of_overlapping(c.initiator, responder, relative_velocity)
+                    : engagement(c.initiator, responder, relative_velocity),
+      severity);
   assert(cs.level != Level::kNone && "refined contact must overlap");
   out.collision = true;
   out.t_contact = c.t;

@@ -78,6 +78,27 @@ TEST(Engagement, SwappingTheBodiesSwapsLeverArmsAndFlipsTheNormal) {
   }
 }
 
+// What the contact refinement calls once it has found the boxes overlapping.
+TEST(Engagement, OfBoxesKnownToOverlapIsTheEngagementBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int overlapping = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const FramedBox a = box(U(rng), U(rng), kPi * U(rng), 4.5, 1.8);
+    const FramedBox b = box(3 * U(rng), 3 * U(rng), i % 3 == 0 ? a.box.heading : kPi * U(rng), 4.0, 1.7);
+    const Vec2 v = i % 50 == 0 ? Vec2::Zero() : Vec2(10 * U(rng), 10 * U(rng));
+    const std::optional<Engagement> e = engagement(a, b, v);
+    ASSERT_EQ(e.has_value(), boxes_overlap(a, b)) << i;
+    if (!e) continue;
+    ++overlapping;
+    const Engagement known = engagement_of_overlapping(a, b, v);
+    EXPECT_EQ(known.r_a, e->r_a) << i;
+    EXPECT_EQ(known.r_b, e->r_b) << i;
+    EXPECT_EQ(known.normal, e->normal) << i;
+  }
+  EXPECT_GT(overlapping, 500);
+}
+
 // ---- Item 7: friction by contact geometry ---------------------------------------------------
 
 CollidingAgent car(double x, double y, double heading, Vec2 velocity, double yaw_inertia = 0) {

@@ -354,10 +354,15 @@ TEST(SeparatingAxes, EqualThePlainProjectionsAndClipBitForBit) {
     const FramedBox a = framed({Vec2(pos(rng), pos(rng)), ha, size(rng), size(rng)});
     const FramedBox b = framed({Vec2(pos(rng), pos(rng)), hb, size(rng), size(rng)});
     const std::array<FacePenetration, 4> fast = face_penetrations(a, b), plain = plain_penetrations(a, b);
+    const std::array<FacePenetration, 4> apart = face_separations(a, b);
     double least = plain[0].depth;
     for (std::size_t j = 0; j < 4; ++j) {
       ASSERT_EQ(fast[j].normal, plain[j].normal) << i << ' ' << j;
       ASSERT_EQ(fast[j].depth, plain[j].depth) << i << ' ' << j;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(apart[j].depth), std::bit_cast<std::uint64_t>(plain[j].depth)) << i << ' ' << j;
+      // Apart along the axis: the same normal; else the same axis, either way round.
+      const bool same = apart[j].normal == plain[j].normal;
+      ASSERT_TRUE(same || (plain[j].depth >= 0 && apart[j].normal == -plain[j].normal)) << i << ' ' << j;
       least = std::min(least, plain[j].depth);
     }
     ASSERT_EQ(std::bit_cast<std::uint64_t>(box_separation(a, b)), std::bit_cast<std::uint64_t>(-least)) << i;

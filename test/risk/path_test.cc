@@ -128,7 +128,7 @@ TEST(Path, SegmentIndexMatchesLinearScan) {
   }
 }
 
-TEST(Path, SegmentIndexSearchedFromAnySegmentIsTheSame) {
+TEST(Path, SegmentIndexAndCurvatureSearchedFromAnySegmentAreTheSame) {
   std::mt19937 rng(5);
   const Path path(random_polyline(rng, 40), 0);
   const std::size_t n = path.segments().size();
@@ -138,6 +138,7 @@ TEST(Path, SegmentIndexSearchedFromAnySegmentIsTheSame) {
     const double v = s(rng);
     const std::size_t from = near(rng);
     EXPECT_EQ(path.segment_index(v, from), path.segment_index(v)) << "s = " << v << " from " << from;
+    EXPECT_EQ(path.curvature_at(v, from), path.curvature_at(v)) << "s = " << v << " from " << from;
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t from : {std::size_t{0}, i, n - 1, n}) {

@@ -36,5 +36,10 @@ struct Engagement {
 /// velocity) swaps r_a and r_b and negates the normal.
 std::optional<Engagement> engagement(const FramedBox& a, const FramedBox& b,
                                      const Vec2& relative_velocity);
+/// engagement(a, b, relative_velocity) of boxes the caller knows to overlap
+/// (boxes_overlap(a, b), e.g. a contact refinement that has just tested them), without
+/// testing that again.
+Engagement engagement_of_overlapping(const FramedBox& a, const FramedBox& b,
+                                     const Vec2& relative_velocity);
 
 }  // namespace fraccol::risk

@@ -82,5 +82,9 @@ struct FacePenetration {
   double depth;
 };
 std::array<FacePenetration, 4> face_penetrations(const FramedBox& a, const FramedBox& b);
+/// face_penetrations(a, b) where the boxes are apart along an axis (depth < 0), bit for bit;
+/// the same depths elsewhere, with a normal that may be the opposite one there (what needs
+/// only the axes that separate the boxes, without orienting the axes canonically).
+std::array<FacePenetration, 4> face_separations(const FramedBox& a, const FramedBox& b);
 
 }  // namespace fraccol::risk

@@ -58,7 +58,9 @@ class Path {
   /// taken as linear in s between consecutive segments' midpoints (a segment's heading is
   /// the path's at its midpoint); 0 before the first midpoint, after the last one and on the
   /// straight extension. A vehicle sliding along the path at speed v yaws at v·κ.
-  double curvature_at(double s) const;
+  double curvature_at(double s) const { return curvature_at(s, segments_.size()); }
+  /// The same, its segment searched from `near` as segment_index(s, near) does.
+  double curvature_at(double s, std::size_t near) const;
 
  private:
   std::size_t search_from(double s, std::size_t near) const;  ///< segment_index(s, near)
