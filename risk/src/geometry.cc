@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -111,64 +110,33 @@ struct Polygon {
   std::size_t n = 0;
 };
 
-// What a Sutherland–Hodgman pass emits for an n-gon whose vertices inside the half-plane are
-// the bits of `inside`: in order, vertex i when it is inside, then the crossing of the edge
-// from vertex i to the next when that edge changes side; no more than the 8 vertices a
-// Polygon holds. Entry k is vertex from[k] when to[k] == from[k], else that crossing.
-struct Emission {
-  std::uint8_t count = 0;
-  std::array<std::uint8_t, 8> from{}, to{};
-};
-constexpr Emission emission(std::size_t n, unsigned inside) {
-  Emission e;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = i + 1 == n ? 0 : i + 1;
-    const bool in = (inside >> i & 1u) != 0, next_in = (inside >> j & 1u) != 0;
-    if (in && e.count < e.from.size()) {
-      e.from[e.count] = e.to[e.count] = static_cast<std::uint8_t>(i);
-      ++e.count;
-    }
-    if (in != next_in && e.count < e.from.size()) {
-      e.from[e.count] = static_cast<std::uint8_t>(i);
-      e.to[e.count] = static_cast<std::uint8_t>(j);
-      ++e.count;
-    }
-  }
-  return e;
-}
-// Every emission of subjects up to six vertices (nearly all of them; 4 KiB), looked up
-// instead of walking the vertices and testing their sides again.
-constexpr std::size_t kTabulated = 6;
-constexpr auto kEmissions = [] {
-  std::array<std::array<Emission, 1u << kTabulated>, kTabulated + 1> table{};
-  for (std::size_t n = 0; n <= kTabulated; ++n) {
-    for (unsigned inside = 0; inside < 1u << n; ++inside) table[n][inside] = emission(n, inside);
-  }
-  return table;
-}();
-
 // Sutherland–Hodgman: clips `subject` by the half-plane left of the directed edge p→q.
 // Each vertex's side is computed once (the two edges at a vertex share it); a subject
 // wholly inside or wholly outside is not copied (`out` is then left as it was).
 enum class Clip { kInside, kOutside, kClipped };
 Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
   const Vec2 edge = q - p;
-  const std::size_t n = subject.n;
   std::array<double, 8> side;
-  unsigned inside = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  bool all_in = true, any_in = false;
+  for (std::size_t i = 0; i < subject.n; ++i) {
     side[i] = cross(edge, subject.v[i] - p);
-    inside |= static_cast<unsigned>(side[i] >= 0) << i;
+    all_in = all_in && side[i] >= 0;
+    any_in = any_in || side[i] >= 0;
   }
-  if (inside == (1u << n) - 1) return Clip::kInside;
-  if (inside == 0) return Clip::kOutside;
-  const Emission e = n <= kTabulated ? kEmissions[n][inside] : emission(n, inside);
-  for (std::size_t k = 0; k < e.count; ++k) {
-    const std::size_t i = e.from[k], j = e.to[k];
+  if (all_in) return Clip::kInside;
+  if (!any_in) return Clip::kOutside;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < subject.n; ++i) {
+    const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
     const Vec2& cur = subject.v[i];
-    out.v[k] = i == j ? cur : Vec2(cur + (side[i] / (side[i] - side[j])) * (subject.v[j] - cur));
+    const double sc = side[i];
+    const double sn = side[j];
+    if (sc >= 0 && n < out.v.size()) out.v[n++] = cur;
+    if ((sc >= 0) != (sn >= 0) && n < out.v.size()) {
+      out.v[n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
+    }
   }
-  out.n = e.count;
+  out.n = n;
   return Clip::kClipped;
 }
 
