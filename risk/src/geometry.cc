@@ -254,6 +254,21 @@ Overlap box_overlap(const FramedBox& a, const FramedBox& b) {
   return poly.n < 3 ? Overlap{} : area_centroid(poly);
 }
 
+// The axes as they are: reversing an axis exactly swaps its two pushes, and where the smaller
+// is negative the other is positive (b's projection lies wholly beyond a's on one side), so
+// both orientations pick the same normal and depth; only a tie, which needs a depth ≥ 0, could
+// pick the opposite normal.
+std::array<FacePenetration, 4> face_separations(const FramedBox& a, const FramedBox& b) {
+  const FaceAxes f = face_axes(a.box, a.u, b.box, b.u);
+  std::array<FacePenetration, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Push p = push(f.axis[i], a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
+    out[i] = p.forward <= p.backward ? FacePenetration{f.axis[i], p.forward}
+                                     : FacePenetration{-f.axis[i], p.backward};
+  }
+  return out;
+}
+
 std::array<FacePenetration, 4> face_penetrations(const FramedBox& a, const FramedBox& b) {
   const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
   std::array<FacePenetration, 4> out;
