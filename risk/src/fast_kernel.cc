@@ -89,7 +89,13 @@ struct SegmentMemo {
 };
 
 // Open interval of σ on segment `seg` at which the responder overlaps initiator box `ib`
-// (heading vector u); false when empty.
+// (heading vector u); false when empty. On axis a ∈ {u, w, e, n} (w, n the normals of u, e)
+// the radius is ½(L_I·|u·a| + W_I·|w·a| + L_R·|e·a| + W_R·|n·a|) − kTouchTolerance. Of the
+// sixteen dot products four differ, each computed once, bit for bit as the plain one: a
+// vector's dot with its own normal is exactly 0 (so is e·n), its normal's with itself is its
+// own (the same two products summed), and between the boxes |e·u| = |n·w| = |u·e| and
+// |e·w| = |n·u| = |w·e| (IEEE products commute, and a difference rounds to the negation of
+// the reversed difference); a zero term leaves a sum of non-negative terms as it was.
 bool segment_interval(const RolloutSetup& setup, const OrientedBox& ib, const Vec2& u,
                       const PathSegment& seg, double& lo, double& hi) {
   const Trajectory& r = setup.conflict->responder;
@@ -97,15 +103,23 @@ bool segment_interval(const RolloutSetup& setup, const OrientedBox& ib, const Ve
   const Vec2& e = seg.direction;
   const Vec2 n = normal_of(e);
   const Vec2 d0 = seg.start - ib.center;
+  const double uu = std::abs(u.dot(u)), ee = std::abs(e.dot(e));
+  const double c = u.dot(e), s = w.dot(e);
+  const double ac = std::abs(c), as = std::abs(s);
+  const double along_e = ib.length * ac + ib.width * as;  // the initiator's extent on e
+  const double along_n = ib.length * as + ib.width * ac;  // on n
   lo = -kInf;
   hi = kInf;
-  for (const Vec2& a : {u, w, e, n}) {
-    const double radius = 0.5 * (ib.length * std::abs(u.dot(a)) + ib.width * std::abs(w.dot(a)) +
-                                 r.length * std::abs(e.dot(a)) + r.width * std::abs(n.dot(a))) -
-                          kTouchTolerance;
-    if (!axis_interval(d0.dot(a), e.dot(a), radius, lo, hi)) return false;
-  }
-  return true;
+  // The axes in the order u, w, e, n, each sum in the plain formula's order.
+  return axis_interval(d0.dot(u), c,
+                       0.5 * (ib.length * uu + r.length * ac + r.width * as) - kTouchTolerance,
+                       lo, hi) &&
+         axis_interval(d0.dot(w), s,
+                       0.5 * (ib.width * uu + r.length * as + r.width * ac) - kTouchTolerance,
+                       lo, hi) &&
+         axis_interval(d0.dot(e), ee, 0.5 * (along_e + r.length * ee) - kTouchTolerance, lo,
+                       hi) &&
+         axis_interval(d0.dot(n), 0.0, 0.5 * (along_n + r.width * ee) - kTouchTolerance, lo, hi);
 }
 
 // Broad phase of BlockedScan::append: given segment j out of `reach` of `p`, the last
@@ -280,6 +294,16 @@ class LowestBlocked {
 };
 
 }  // namespace
+
+std::optional<Interval> segment_blocked(const RolloutSetup& setup, std::size_t k,
+                                        std::size_t j) {
+  Interval iv{};
+  if (!segment_interval(setup, setup.initiator_boxes[k], setup.initiator_axes[k],
+                        setup.path.segments()[j], iv.lo, iv.hi)) {
+    return std::nullopt;
+  }
+  return iv;
+}
 
 std::vector<Interval> blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo,
                                         double s_hi) {

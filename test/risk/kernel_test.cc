@@ -1,6 +1,11 @@
 #include "fraccol/risk/rollout_kernel.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -118,6 +123,65 @@ TEST(RolloutKernel, BlockedIntervalsMatchABruteForceScan) {
       }
     }
   }
+}
+
+// The blocked interval of one segment as the plain separating-axis formula gives it: on each
+// of the four axes the radius from all sixteen dot products, then the open σ-interval.
+std::optional<Interval> plain_segment_interval(const RolloutSetup& setup, std::size_t k,
+                                               std::size_t j) {
+  const OrientedBox& ib = setup.initiator_boxes[k];
+  const Trajectory& r = setup.conflict->responder;
+  const PathSegment& seg = setup.path.segments()[j];
+  const Vec2 u = setup.initiator_axes[k], w(-u.y(), u.x());
+  const Vec2 e = seg.direction, n(-e.y(), e.x());
+  const Vec2 d0 = seg.start - ib.center;
+  Interval iv{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (const Vec2& a : {u, w, e, n}) {
+    const double radius = 0.5 * (ib.length * std::abs(u.dot(a)) + ib.width * std::abs(w.dot(a)) +
+                                 r.length * std::abs(e.dot(a)) + r.width * std::abs(n.dot(a))) -
+                          kTouchTolerance;
+    const double d0a = d0.dot(a), ea = e.dot(a);
+    if (std::abs(ea) < 1e-14) {
+      if (std::abs(d0a) < radius) continue;
+      return std::nullopt;
+    }
+    double lo = (-radius - d0a) / ea, hi = (radius - d0a) / ea;
+    if (lo > hi) std::swap(lo, hi);
+    iv.lo = std::max(iv.lo, lo);
+    iv.hi = std::min(iv.hi, hi);
+    if (!(iv.lo < iv.hi)) return std::nullopt;
+  }
+  return iv;
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+TEST(RolloutKernel, SegmentIntervalsEqualThePlainFormulaBitForBit) {
+  std::mt19937_64 rng(1402);
+  int blocked = 0, total = 0;
+  for (int scene = 0; scene < 60; ++scene) {
+    ConflictCase c = test::random_scene(rng);
+    for (AgentState& r : c.responder.samples) {  // many segments, each nearly collinear
+      r.x = std::round(r.x * 1e9) / 1e9;
+      r.y = std::round(r.y * 1e9) / 1e9;
+    }
+    const RolloutSetup setup = make_rollout_setup(c, RolloutOptions{});
+    for (std::size_t k = 0; k < setup.times.size(); k += 5) {
+      for (std::size_t j = 0; j < setup.path.segments().size(); ++j) {
+        const std::optional<Interval> fast = segment_blocked(setup, k, j);
+        const std::optional<Interval> plain = plain_segment_interval(setup, k, j);
+        ASSERT_EQ(fast.has_value(), plain.has_value()) << "scene " << scene << " k " << k;
+        ++total;
+        if (!fast) continue;
+        ++blocked;
+        ASSERT_TRUE(same_bits(fast->lo, plain->lo) && same_bits(fast->hi, plain->hi))
+            << "scene " << scene << " k " << k << " segment " << j;
+      }
+    }
+  }
+  EXPECT_GT(blocked, total / 100);  // the overlapping case is exercised, not only the empty one
 }
 
 TEST(RolloutKernel, ContactIsRefinedBelowTheSampleStep) {

@@ -9,6 +9,7 @@
 //   each rollout is then one closed-form arclength and a comparison per blocked sample,
 //   evaluated across all rollouts at once.
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -53,5 +54,9 @@ struct Interval {
 };
 std::vector<Interval> blocked_intervals(const RolloutSetup& setup, std::size_t k, double s_lo,
                                         double s_hi);
+/// The open interval (lo, hi) of σ = s − s0 on path segment j, extended beyond the segment's
+/// ends, at which the responder overlaps the initiator at sample k; none when empty. Exposed
+/// for tests.
+std::optional<Interval> segment_blocked(const RolloutSetup& setup, std::size_t k, std::size_t j);
 
 }  // namespace fraccol::risk
