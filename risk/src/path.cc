@@ -10,10 +10,7 @@ namespace {
 
 constexpr double kMergeDistance = 1e-6;  // [m]
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-PathSegment make_segment(const Vec2& start, const Vec2& unit, double s0, double s1) {
-  return PathSegment{start, unit, std::atan2(unit.y(), unit.x()), s0, s1};
-}
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Consecutive steps whose directions differ by less than this continue one segment: on a
 // straight road the path has one segment, which is what keeps the fast kernel's work
@@ -39,7 +36,7 @@ Path::Path(const std::vector<Vec2>& points, double fallback_heading) {
       if (!segments_.empty() && collinear(segments_.back(), unit)) {
         segments_.back().s1 = s + step;  // a straight run stays one segment
       } else {
-        segments_.push_back(make_segment(kept, unit, s, s + step));
+        segments_.push_back({kept, unit, s, s + step});
       }
       s += step;
       kept = p;
@@ -47,9 +44,19 @@ Path::Path(const std::vector<Vec2>& points, double fallback_heading) {
     point_s_.push_back(s);
   }
   if (segments_.empty()) {
-    segments_.push_back(make_segment(points.front(), direction(fallback_heading), 0, kInfinity));
+    segments_.push_back({points.front(), direction(fallback_heading), 0, kInfinity});
   }
   segments_.back().s1 = kInfinity;
+  frames_.assign(segments_.size(), Frame{kNaN, Vec2(kNaN, kNaN)});
+}
+
+double Path::first_heading(std::size_t j) const {
+  const Vec2& d = segments_[j].direction;
+  return frames_[j].heading = std::atan2(d.y(), d.x());
+}
+
+const Vec2& Path::first_axis(std::size_t j) const {
+  return frames_[j].axis = direction(heading(j));
 }
 
 std::size_t Path::segment_index(double s) const {
@@ -95,8 +102,9 @@ std::size_t Path::search_from(double s, std::size_t near) const {
 }
 
 PathPose Path::pose_at(double s) const {
-  const PathSegment& seg = segments_[segment_index(s)];
-  return PathPose{seg.start + (s - seg.s0) * seg.direction, seg.heading};
+  const std::size_t j = segment_index(s);
+  const PathSegment& seg = segments_[j];
+  return PathPose{seg.start + (s - seg.s0) * seg.direction, heading(j)};
 }
 
 double Path::curvature_at(double s) const {
@@ -116,7 +124,7 @@ double Path::curvature_at(double s) const {
   }
   const double ds = mid(a + 1) - mid(a);
   if (!(ds > 0)) return 0;
-  return wrap_angle(segments_[a + 1].heading - segments_[a].heading) / ds;
+  return wrap_angle(heading(a + 1) - heading(a)) / ds;
 }
 
 }  // namespace fraccol::risk

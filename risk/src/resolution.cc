@@ -36,9 +36,10 @@ double Resolver::heading_spread(std::size_t j, std::size_t last) const {
   const auto& segments = setup_->path.segments();
   if (lo_.empty()) {
     std::vector<double> h(segments.size());
-    h[0] = segments[0].heading;
+    const Path& path = setup_->path;
+    h[0] = path.heading(0);
     for (std::size_t i = 1; i < h.size(); ++i) {
-      h[i] = h[i - 1] + wrap_angle(segments[i].heading - segments[i - 1].heading);
+      h[i] = h[i - 1] + wrap_angle(path.heading(i) - path.heading(i - 1));
     }
     lo_.push_back(h);
     hi_.push_back(h);
@@ -72,7 +73,7 @@ const Resolver::SegmentAxes& Resolver::axes(std::size_t j) const {
   const Vec2& ui = setup.initiator_axes[k];
   const Vec2 ni = normal_of(ui);
   const PathSegment& seg = setup.path.segments()[j];
-  const Vec2& e = setup.segment_axes[j];
+  const Vec2& e = setup.path.axis(j);
   const Vec2 nr = normal_of(e);
   const Vec2 w = setup.initiator_speeds[k] * ui;
   const Trajectory& resp = setup.conflict->responder;

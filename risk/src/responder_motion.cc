@@ -21,9 +21,27 @@ std::size_t LoggedProgress::interval(double t) const {
 double LoggedProgress::s_at(double t) const {
   if (t <= t_.front()) return s_.front();
   if (t >= t_.back()) return s_.back() + std::max(v_.back(), 0.0) * (t - t_.back());
-  const std::size_t i = interval(t);
+  return s_on(interval(t), t);
+}
+
+double LoggedProgress::s_on(std::size_t i, double t) const {
   const double u = (t - t_[i]) / (t_[i + 1] - t_[i]);
   return s_[i] + u * (s_[i + 1] - s_[i]);
+}
+
+std::vector<double> LoggedProgress::s_at(const std::vector<double>& times) const {
+  std::vector<double> out;
+  out.reserve(times.size());
+  std::size_t i = 0;
+  for (double t : times) {
+    if (t <= t_.front() || t >= t_.back()) {
+      out.push_back(s_at(t));
+      continue;
+    }
+    while (t_[i + 1] <= t) ++i;  // interval(t): t_[i] ≤ t < t_[i + 1]
+    out.push_back(s_on(i, t));
+  }
+  return out;
 }
 
 double LoggedProgress::v_at(double t) const {
@@ -45,18 +63,6 @@ double LoggedProgress::max_speed_from(double t) const {
   for (std::size_t i = v_.size(); i-- > 0 && t_[i] > t;) v = std::max(v, v_[i]);
   return v;
 }
-
-namespace {
-
-// Speed and distance after τ seconds of the jerk ramp a(τ) = a0 + j·τ.
-double ramp_v(const ResponderMotion& m, double tau) {
-  return m.v0 - m.a0 * tau - 0.5 * m.jerk * tau * tau;
-}
-double ramp_s(const ResponderMotion& m, double tau) {
-  return m.s0 + m.v0 * tau - 0.5 * m.a0 * tau * tau - m.jerk * tau * tau * tau / 6.0;
-}
-
-}  // namespace
 
 ResponderMotion make_motion(const LoggedProgress& logged, const Response& response) {
   return make_motion(std::isfinite(response.t_react) ? logged.at(response.t_react)
@@ -99,21 +105,6 @@ ResponderMotion make_motion(const LoggedProgress::Point& at_react, const Respons
   m.t_stop = m.t_ramp + m.v1 / m.decel;
   m.s_stop = m.s1 + 0.5 * m.v1 * m.v1 / m.decel;
   return m;
-}
-
-double motion_s(const ResponderMotion& m, double t, double s_logged) {
-  if (t <= m.t_react) return s_logged;
-  if (t >= m.t_stop) return m.s_stop;
-  if (t <= m.t_ramp) return ramp_s(m, t - m.t_react);
-  const double tau = t - m.t_ramp;
-  return m.s1 + m.v1 * tau - 0.5 * m.decel * tau * tau;
-}
-
-double motion_v(const ResponderMotion& m, double t, const LoggedProgress& logged) {
-  if (t <= m.t_react) return logged.v_at(t);
-  if (t >= m.t_stop) return 0;
-  if (t <= m.t_ramp) return ramp_v(m, t - m.t_react);
-  return m.v1 - m.decel * (t - m.t_ramp);
 }
 
 }  // namespace fraccol::risk

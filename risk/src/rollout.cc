@@ -105,8 +105,8 @@ class SampleInterval {
 FramedBox frame_on(const RolloutSetup& setup, double s, std::size_t j) {
   const PathSegment& seg = setup.path.segments()[j];
   const Trajectory& r = setup.conflict->responder;
-  return {{seg.start + (s - seg.s0) * seg.direction, seg.heading, r.length, r.width},
-          setup.segment_axes[j]};
+  return {{seg.start + (s - seg.s0) * seg.direction, setup.path.heading(j), r.length, r.width},
+          setup.path.axis(j)};
 }
 
 // Path::segment_index(s) searched from the segment `j` of a nearby arclength (the
@@ -179,6 +179,33 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
 
 }  // namespace
 
+namespace {
+
+// Fills the per-sample vectors for setup.times[first, n) (those before `first` are there).
+void append_samples(RolloutSetup& setup, std::size_t first) {
+  const Trajectory& initiator = setup.conflict->initiator;
+  const std::vector<double> times(setup.times.begin() + static_cast<std::ptrdiff_t>(first),
+                                  setup.times.end());
+  const std::vector<double> s = setup.logged.s_at(times);
+  setup.s_logged.insert(setup.s_logged.end(), s.begin(), s.end());
+  setup.initiator_boxes.reserve(setup.times.size());
+  setup.initiator_speeds.reserve(setup.times.size());
+  for (const AgentState& state : initiator_states(initiator, times)) {
+    setup.initiator_boxes.push_back(box_of(initiator, state));
+    setup.initiator_speeds.push_back(state.speed);
+  }
+  // Heading vectors once per sample; a log that keeps its heading needs one sine and cosine.
+  setup.initiator_axes.reserve(setup.times.size());
+  for (std::size_t k = first; k < setup.initiator_boxes.size(); ++k) {
+    const double h = setup.initiator_boxes[k].heading;
+    const bool same = k > 0 && std::bit_cast<std::uint64_t>(h) ==
+                                   std::bit_cast<std::uint64_t>(setup.initiator_boxes[k - 1].heading);
+    setup.initiator_axes.push_back(same ? setup.initiator_axes.back() : direction(h));
+  }
+}
+
+}  // namespace
+
 RolloutSetup make_rollout_setup(const ConflictCase& conflict, const RolloutOptions& options) {
   if (const std::string why = por_outside_logs(conflict); !why.empty()) {
     throw std::invalid_argument("conflict '" + conflict.scene_id + "': " + why);
@@ -197,27 +224,21 @@ RolloutSetup make_rollout_setup(const ConflictCase& conflict, const RolloutOptio
                      body_properties(conflict.responder.type, conflict.responder.length,
                                      conflict.responder.width, conflict.responder.mass),
                      options.contact_time_tolerance,
-                     {},
                      {}};
-  setup.s_logged.reserve(setup.times.size());
-  setup.initiator_boxes.reserve(setup.times.size());
-  setup.initiator_speeds.reserve(setup.times.size());
-  for (double t : setup.times) setup.s_logged.push_back(setup.logged.s_at(t));
-  for (const AgentState& state : initiator_states(conflict.initiator, setup.times)) {
-    setup.initiator_boxes.push_back(box_of(conflict.initiator, state));
-    setup.initiator_speeds.push_back(state.speed);
-  }
-  // Heading vectors once per sample; a log that keeps its heading needs one sine and cosine.
-  setup.initiator_axes.reserve(setup.times.size());
-  for (std::size_t k = 0; k < setup.initiator_boxes.size(); ++k) {
-    const double h = setup.initiator_boxes[k].heading;
-    const bool same = k > 0 && std::bit_cast<std::uint64_t>(h) ==
-                                   std::bit_cast<std::uint64_t>(setup.initiator_boxes[k - 1].heading);
-    setup.initiator_axes.push_back(same ? setup.initiator_axes.back() : direction(h));
-  }
-  for (const PathSegment& seg : setup.path.segments()) {
-    setup.segment_axes.push_back(direction(seg.heading));
-  }
+  append_samples(setup, 0);
+  return setup;
+}
+
+RolloutSetup extend_rollout_setup(const RolloutSetup& prefix, const RolloutOptions& options) {
+  RolloutSetup setup = prefix;
+  setup.times = sample_times(*prefix.conflict, options);
+  setup.tolerance = options.contact_time_tolerance;
+  const std::size_t n = prefix.times.size();
+  assert(n <= setup.times.size() &&
+         std::bit_cast<std::uint64_t>(setup.times[n - 1]) ==
+             std::bit_cast<std::uint64_t>(prefix.times[n - 1]) &&
+         "the prefix's samples must begin the window's");
+  append_samples(setup, n);
   return setup;
 }
 

@@ -155,10 +155,8 @@ void append_grid_motions(const RolloutSetup& setup, const ConflictCase& conflict
 // the motions it is made for), the resolution test and the outcomes shared by rollouts.
 class Window {
  public:
-  Window(const ConflictCase& conflict, const RolloutOptions& rollout, Kernel kernel,
-         const SeverityConfig& severity)
-      : setup_(make_rollout_setup(conflict, rollout)), kernel_(kernel), resolver_(setup_),
-        severity_(severity) {}
+  Window(RolloutSetup setup, Kernel kernel, const SeverityConfig& severity)
+      : setup_(std::move(setup)), kernel_(kernel), resolver_(setup_), severity_(severity) {}
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
 
@@ -201,14 +199,14 @@ class Windows {
  public:
   Windows(const ConflictCase& conflict, const ScoreOptions& options,
           const SeverityConfig& severity)
-      : conflict_(conflict), options_(options), severity_(severity) {
+      : options_(options), severity_(severity) {
     RolloutOptions first = options.rollout;
     // The first sample at or after the log's end, so that the initiator is extrapolated after it.
     const double step = options.rollout.step;
     const double samples = std::ceil((conflict.initiator.t_end() - conflict.por) / step - 1e-9);
     first.horizon = std::clamp(samples * step, 0.0, options.rollout.horizon);
     whole_ = first.horizon >= options.rollout.horizon;
-    first_ = std::make_unique<Window>(conflict, first, options.kernel, severity);
+    first_ = std::make_unique<Window>(make_rollout_setup(conflict, first), options.kernel, severity);
   }
 
   const RolloutSetup& first_setup() const { return first_->setup(); }
@@ -237,7 +235,9 @@ class Windows {
     }
     if (on.empty()) return out;
     if (!rest_) {
-      rest_ = std::make_unique<Window>(conflict_, options_.rollout, options_.kernel, severity_);
+      // The first window's samples begin this one's: only the rest are computed.
+      rest_ = std::make_unique<Window>(extend_rollout_setup(first_->setup(), options_.rollout),
+                                       options_.kernel, severity_);
       rest_->build_kernel(on);
       if (logged_) rest_->share_logged(*logged_);
     }
@@ -259,7 +259,6 @@ class Windows {
   }
 
  private:
-  const ConflictCase& conflict_;
   const ScoreOptions& options_;
   const SeverityConfig& severity_;
   bool whole_ = true;

@@ -184,6 +184,42 @@ TEST(RolloutKernel, SegmentIntervalsEqualThePlainFormulaBitForBit) {
   EXPECT_GT(blocked, total / 100);  // the overlapping case is exercised, not only the empty one
 }
 
+TEST(RolloutSetup, AnExtendedWindowEqualsOneBuiltWholeBitForBit) {
+  std::mt19937_64 rng(1403);
+  std::uniform_real_distribution<double> share(0.0, 1.0);
+  const auto same_vec = [](const Vec2& a, const Vec2& b) {
+    return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y());
+  };
+  for (int scene = 0; scene < 100; ++scene) {
+    const ConflictCase c = test::random_scene(rng);
+    RolloutOptions first;
+    first.horizon = std::round(share(rng) * 500) * first.step;  // 0 to the whole 10 s
+    const RolloutSetup prefix = make_rollout_setup(c, first);
+    prefix.path.heading(0);  // a cache filled before the copy is taken over as it is
+    const RolloutSetup extended = extend_rollout_setup(prefix, RolloutOptions{});
+    const RolloutSetup whole = make_rollout_setup(c, RolloutOptions{});
+    ASSERT_EQ(extended.times.size(), whole.times.size()) << "scene " << scene;
+    for (std::size_t k = 0; k < whole.times.size(); ++k) {
+      ASSERT_TRUE(same_bits(extended.times[k], whole.times[k]) &&
+                  same_bits(extended.s_logged[k], whole.s_logged[k]) &&
+                  same_vec(extended.initiator_boxes[k].center, whole.initiator_boxes[k].center) &&
+                  same_bits(extended.initiator_boxes[k].heading, whole.initiator_boxes[k].heading) &&
+                  same_bits(extended.initiator_speeds[k], whole.initiator_speeds[k]) &&
+                  same_vec(extended.initiator_axes[k], whole.initiator_axes[k]))
+          << "scene " << scene << " sample " << k;
+    }
+    ASSERT_EQ(extended.path.segments().size(), whole.path.segments().size());
+    for (std::size_t j = 0; j < whole.path.segments().size(); ++j) {
+      ASSERT_TRUE(same_bits(extended.path.heading(j), whole.path.heading(j)) &&
+                  same_vec(extended.path.axis(j), whole.path.axis(j)));
+    }
+    EXPECT_EQ(extended.path.point_arclengths(), whole.path.point_arclengths());
+    EXPECT_EQ(extended.tolerance, whole.tolerance);
+    const std::vector<ResponderMotion> motions = motion_grid(whole, c.por);
+    EXPECT_EQ(first_hits_fast(extended, motions), first_hits_fast(whole, motions));
+  }
+}
+
 TEST(RolloutKernel, ContactIsRefinedBelowTheSampleStep) {
   // Lead stopped 20 m ahead of a 10 m/s follower that never brakes: the follower's front
   // touches the lead's rear at t = 2.0 s exactly; samples every 0.3 s straddle it.

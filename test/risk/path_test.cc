@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -50,8 +52,8 @@ TEST(Path, LShapedPathTurnsAtTheVertex) {
   EXPECT_DOUBLE_EQ(seg[0].s1, 10);
   EXPECT_DOUBLE_EQ(seg[1].s0, 10);
   EXPECT_EQ(seg[1].s1, kInf);
-  EXPECT_DOUBLE_EQ(seg[0].heading, 0);
-  EXPECT_NEAR(seg[1].heading, pi / 2, 1e-15);
+  EXPECT_DOUBLE_EQ(path.heading(0), 0);
+  EXPECT_NEAR(path.heading(1), pi / 2, 1e-15);
   expect_near(seg[1].direction, Vec2(0, 1), 1e-15);
 
   const PathPose before = path.pose_at(9);
@@ -74,21 +76,42 @@ TEST(Path, ExtendsStraightPastBothEnds) {
   EXPECT_EQ(path.segment_index(1e9), 1u);
 }
 
+TEST(Path, HeadingsAndAxesAreThoseOfTheSegmentDirectionsInAnyOrderOfUse) {
+  // A wiggly polyline of many segments; axes asked for first, from the end, then headings.
+  std::vector<Vec2> points;
+  for (int k = 0; k < 200; ++k) points.emplace_back(0.4 * k, std::sin(0.1 * k) + 1e-9 * (k % 3));
+  const Path path(points, 0);
+  const std::size_t n = path.segments().size();
+  ASSERT_GT(n, 100u);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (std::size_t j = n; j-- > 0;) {
+    const Vec2& d = path.segments()[j].direction;
+    const Vec2 expected = direction(std::atan2(d.y(), d.x()));
+    EXPECT_EQ(bits(path.axis(j).x()), bits(expected.x())) << j;
+    EXPECT_EQ(bits(path.axis(j).y()), bits(expected.y())) << j;
+  }
+  const Path copy = path;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec2& d = path.segments()[j].direction;
+    EXPECT_EQ(bits(path.heading(j)), bits(std::atan2(d.y(), d.x()))) << j;
+    EXPECT_EQ(bits(copy.heading(j)), bits(path.heading(j))) << j;
+    EXPECT_EQ(bits(path.pose_at(path.segments()[j].s0).heading), bits(path.heading(j))) << j;
+  }
+}
+
 TEST(Path, DuplicatePointsAreMergedAndShareArclength) {
   // (0,0) → (3,4) → (6,8): a 3-4-5 line with a repeated start and a 1e-7 m jitter.
   const Path path({Vec2(0, 0), Vec2(0, 0), Vec2(3, 4), Vec2(3, 4 + 1e-7), Vec2(6, 8)}, 0);
   EXPECT_EQ(path.point_arclengths(), (std::vector<double>{0, 0, 5, 5, 10}));
   ASSERT_EQ(path.segments().size(), 1u);
-  for (const PathSegment& s : path.segments()) {
-    EXPECT_NEAR(s.heading, std::atan2(4.0, 3.0), 1e-15);
-  }
+  EXPECT_NEAR(path.heading(0), std::atan2(4.0, 3.0), 1e-15);
   expect_near(path.pose_at(7.5).position, Vec2(4.5, 6), 1e-12);
 }
 
 TEST(Path, ABendOfMoreThanTheCollinearToleranceStartsASegment) {
   const Path path({Vec2(0, 0), Vec2(10, 0), Vec2(20, 1e-6)}, 0);  // 1e-7 rad bend
   ASSERT_EQ(path.segments().size(), 2u);
-  EXPECT_NEAR(path.segments()[1].heading, 1e-7, 1e-15);
+  EXPECT_NEAR(path.heading(1), 1e-7, 1e-15);
 }
 
 TEST(Path, DegeneratePathRunsAlongFallbackHeading) {

@@ -1,6 +1,10 @@
 #include "fraccol/risk/responder_motion.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -110,6 +114,34 @@ TEST(ResponderMotion, LoggedOutcomeNeverReacts) {
   const ResponderMotion m = make_motion(log, Response{});
   EXPECT_FALSE(std::isfinite(m.t_react));
   EXPECT_DOUBLE_EQ(motion_s(m, 7.0, log.s_at(7.0)), 140.0);
+}
+
+TEST(LoggedProgress, ArclengthsAtManyTimesEqualEachLookedUpAlone) {
+  // A log with uneven steps; times before it, on its samples (also repeated), between them
+  // and past its end, in order.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> step(0.01, 0.2), speed(0.0, 30.0);
+  std::vector<double> t_log{0.5}, s_log{3.0}, v_log{speed(rng)};
+  for (int k = 0; k < 200; ++k) {
+    t_log.push_back(t_log.back() + step(rng));
+    s_log.push_back(s_log.back() + 0.1 * speed(rng));
+    v_log.push_back(speed(rng));
+  }
+  const LoggedProgress log(t_log, s_log, v_log);
+  std::uniform_real_distribution<double> when(-1.0, t_log.back() + 2.0);
+  std::vector<double> times(t_log.begin(), t_log.end());  // every sample, one twice
+  times.push_back(t_log[7]);
+  for (int k = 0; k < 600; ++k) times.push_back(when(rng));
+  std::sort(times.begin(), times.end());
+  const std::vector<double> walked = log.s_at(times);
+  ASSERT_EQ(walked.size(), times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(walked[i]), std::bit_cast<std::uint64_t>(log.s_at(times[i])))
+        << "t " << times[i];
+  }
+  // A single-sample log holds its one arclength, then moves on at its speed.
+  const LoggedProgress one({2.0}, {5.0}, {3.0});
+  EXPECT_EQ(one.s_at(std::vector<double>{1.0, 2.0, 4.0}), (std::vector<double>{5.0, 5.0, 11.0}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // is extended straight. The pose heading on a segment is the segment's direction, which
 // makes the responder's box a rigid translation per segment — what lets the fast kernel
 // compute blocked arclength intervals exactly.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -19,7 +20,6 @@ struct PathPose {
 struct PathSegment {
   Vec2 start;       ///< world position at arclength s0
   Vec2 direction;   ///< unit
-  double heading;   ///< atan2 of direction
   double s0;        ///< arclength at start [m]
   double s1;        ///< arclength at end [m]; +infinity for the last (extended) segment
 };
@@ -36,6 +36,20 @@ class Path {
   const std::vector<double>& point_arclengths() const { return point_s_; }
   /// Segments in order; the last one extends to infinity. Never empty.
   const std::vector<PathSegment>& segments() const { return segments_; }
+  /// Heading of segment j [rad], atan2 of its direction. Computed on first use, as is
+  /// axis(j): a logged path has a segment per sample step, and the fast kernel reads only
+  /// directions, so most segments' headings are never needed. (The caches make a Path, like
+  /// the rollout setup holding it, a one-thread object.)
+  double heading(std::size_t j) const {
+    const double h = frames_[j].heading;
+    return std::isnan(h) ? first_heading(j) : h;
+  }
+  /// direction(heading(j)): the heading vector of a box posed with that heading, which is
+  /// not bit for bit the segment's direction.
+  const Vec2& axis(std::size_t j) const {
+    const Vec2& a = frames_[j].axis;
+    return std::isnan(a.x()) ? first_axis(j) : a;
+  }
   /// Index of the segment that contains arclength `s` (s < 0 maps to the first).
   std::size_t segment_index(double s) const;
   /// The same, searched outward from segment `near` (any index; one past the end is fine):
@@ -62,9 +76,16 @@ class Path {
 
  private:
   std::size_t search_from(double s, std::size_t near) const;  ///< segment_index(s, near)
+  double first_heading(std::size_t j) const;  ///< heading(j) computed and kept
+  const Vec2& first_axis(std::size_t j) const;  ///< axis(j) computed and kept
 
   std::vector<double> point_s_;
   std::vector<PathSegment> segments_;
+  struct Frame {  // NaN until computed
+    double heading;
+    Vec2 axis;
+  };
+  mutable std::vector<Frame> frames_;  // one per segment
 };
 
 }  // namespace fraccol::risk

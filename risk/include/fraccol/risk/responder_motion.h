@@ -23,6 +23,8 @@ class LoggedProgress {
   LoggedProgress(std::vector<double> t, std::vector<double> s, std::vector<double> v);
 
   double s_at(double t) const;
+  /// s_at(t) for each of `times` (non-decreasing), bit for bit, in one forward walk.
+  std::vector<double> s_at(const std::vector<double>& times) const;
   double v_at(double t) const;
   /// Deceleration magnitude max(0, −dv/dt) over the sample interval containing t.
   double decel_at(double t) const;
@@ -37,6 +39,7 @@ class LoggedProgress {
 
  private:
   std::size_t interval(double t) const;
+  double s_on(std::size_t i, double t) const;  ///< s_at(t) on interval i, inside the log
   std::vector<double> t_, s_, v_;
 };
 
@@ -72,10 +75,30 @@ ResponderMotion make_motion(const LoggedProgress& logged, const Response& respon
 /// The same from the logged state at response.t_react (computed once for many responses).
 ResponderMotion make_motion(const LoggedProgress::Point& at_react, const Response& response);
 
+/// Speed and distance after τ seconds of the jerk ramp a(τ) = a0 + j·τ.
+inline double ramp_v(const ResponderMotion& m, double tau) {
+  return m.v0 - m.a0 * tau - 0.5 * m.jerk * tau * tau;
+}
+inline double ramp_s(const ResponderMotion& m, double tau) {
+  return m.s0 + m.v0 * tau - 0.5 * m.a0 * tau * tau - m.jerk * tau * tau * tau / 6.0;
+}
+
 /// Arclength [m] at time t; `s_logged` = logged.s_at(t), passed in so that callers
-/// evaluating many rollouts at one time compute it once.
-double motion_s(const ResponderMotion& m, double t, double s_logged);
+/// evaluating many rollouts at one time compute it once. (Inline, with motion_v: the
+/// kernels evaluate them for every candidate sample of every rollout.)
+inline double motion_s(const ResponderMotion& m, double t, double s_logged) {
+  if (t <= m.t_react) return s_logged;
+  if (t >= m.t_stop) return m.s_stop;
+  if (t <= m.t_ramp) return ramp_s(m, t - m.t_react);
+  const double tau = t - m.t_ramp;
+  return m.s1 + m.v1 * tau - 0.5 * m.decel * tau * tau;
+}
 /// Speed [m/s] at time t.
-double motion_v(const ResponderMotion& m, double t, const LoggedProgress& logged);
+inline double motion_v(const ResponderMotion& m, double t, const LoggedProgress& logged) {
+  if (t <= m.t_react) return logged.v_at(t);
+  if (t >= m.t_stop) return 0;
+  if (t <= m.t_ramp) return ramp_v(m, t - m.t_react);
+  return m.v1 - m.decel * (t - m.t_ramp);
+}
 
 }  // namespace fraccol::risk

@@ -38,11 +38,14 @@ struct RolloutSetup {
   BodyProperties responder_body;
   double tolerance;
   std::vector<Vec2> initiator_axes;  ///< direction(initiator_boxes[k].heading)
-  std::vector<Vec2> segment_axes;    ///< direction(path.segments()[j].heading)
 };
 
 /// Builds the setup; throws std::invalid_argument when por_outside_logs(conflict) objects.
 RolloutSetup make_rollout_setup(const ConflictCase& conflict, const RolloutOptions& options);
+/// make_rollout_setup(*prefix.conflict, options), bit for bit, for a window at least as long
+/// as `prefix`'s with the same sample step: `prefix`'s path, logged progress and samples are
+/// taken over, only the samples after them computed.
+RolloutSetup extend_rollout_setup(const RolloutSetup& prefix, const RolloutOptions& options);
 
 /// Responder footprint at arclength s (the one place that maps path poses to boxes).
 OrientedBox responder_box(const RolloutSetup& setup, double s);
