@@ -8,6 +8,7 @@
 #include <libsumo/libsumo.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
@@ -87,13 +88,27 @@ TEST(LaneTopology, PackedTablesHoldEachLanesLengthKindAndLinks) {
     const TopologyLane& l = t.lane(i);
     EXPECT_EQ(t.length(i), l.length()) << l.id;
     EXPECT_EQ(t.kind(i), l.kind) << l.id;
-    ASSERT_EQ(t.links(i).size(), l.links.size()) << l.id;
-    for (std::size_t k = 0; k < l.links.size(); ++k) {
-      EXPECT_EQ(t.links(i)[k].first, l.links[k].first) << l.id;
-      EXPECT_EQ(t.links(i)[k].target, l.links[k].target) << l.id;
-      EXPECT_EQ(t.links(i)[k].target_edge, l.links[k].target_edge) << l.id;
-    }
   }
+  // Each link in SUMO's order: the lane entered (the internal lane, if any), the lane it ends
+  // on and that lane's edge; none out of lanes that lead nowhere.
+  auto links_of = [&t](const char* lane) {
+    std::vector<std::array<int, 3>> out;
+    for (const LaneLink& l : t.links(t.lane_index(lane))) {
+      out.push_back({l.first, l.target, l.target_edge});
+    }
+    return out;
+  };
+  auto link = [&t](const char* first, const char* target) {
+    const int target_lane = t.lane_index(target);
+    return std::array<int, 3>{t.lane_index(first), target_lane, t.lane(target_lane).edge};
+  };
+  using Links = std::vector<std::array<int, 3>>;
+  EXPECT_EQ(links_of("w_in_0"), (Links{link(":J_0_0", "e_out_0"), link(":J_2_0", "s_out_0")}));
+  EXPECT_EQ(links_of(":J_0_0"), (Links{link("e_out_0", "e_out_0")}));
+  EXPECT_EQ(links_of("n_in_0"), (Links{link(":J_1_0", "s_out_0")}));
+  EXPECT_EQ(links_of(":J_c0_0"), (Links{link(":J_w0_0", ":J_w0_0")}));
+  EXPECT_TRUE(links_of("w_in_1").empty());
+  EXPECT_TRUE(links_of("e_out_0").empty());
 }
 
 TEST(LaneTopology, ArclengthsFollowTheShapeAndDropRepeatedPoints) {

@@ -57,12 +57,13 @@ LaneTopology::LaneTopology(std::vector<LaneRecord> records) {
     }
     l.total_length = l.arclength.empty() ? 0 : l.arclength.back();
   }
+  std::vector<std::vector<LaneLink>> links(lanes_.size());  // by lane, in SUMO's order
   for (std::size_t i = 0; i < records.size(); ++i) {
     for (const LaneRecord::Link& link : records[i].links) {
       const int target = lane_index(link.lane);
       const int first = link.internal.empty() ? target : lane_index(link.internal);
       if (target < 0 || first < 0) continue;
-      lanes_[i].links.push_back({first, target, lanes_[static_cast<std::size_t>(target)].edge});
+      links[i].push_back({first, target, lanes_[static_cast<std::size_t>(target)].edge});
     }
   }
 
@@ -79,14 +80,14 @@ LaneTopology::LaneTopology(std::vector<LaneRecord> records) {
   // Consecutive: a lane, the internal lanes of a link and its target, pairwise.
   std::vector<int> chain;
   for (std::size_t i = 0; i < lanes_.size(); ++i) {
-    for (const LaneLink& link : lanes_[i].links) {
+    for (const LaneLink& link : links[i]) {
       chain.assign({static_cast<int>(i)});
       int cur = link.first;
       while (cur >= 0 && cur != link.target && chain.size() < 8 &&
              lanes_[static_cast<std::size_t>(cur)].kind == LaneKind::kInternal) {
         chain.push_back(cur);
-        const TopologyLane& c = lanes_[static_cast<std::size_t>(cur)];
-        cur = c.links.empty() ? -1 : c.links.front().first;
+        const std::vector<LaneLink>& after = links[static_cast<std::size_t>(cur)];
+        cur = after.empty() ? -1 : after.front().first;
       }
       chain.push_back(link.target);
       for (std::size_t a = 0; a < chain.size(); ++a) {
@@ -104,7 +105,7 @@ LaneTopology::LaneTopology(std::vector<LaneRecord> records) {
   std::vector<std::vector<int>> linked(lanes_.size());
   for (std::size_t i = 0; i < lanes_.size(); ++i) {
     linked[i].push_back(static_cast<int>(i));
-    for (const LaneLink& link : lanes_[i].links) {
+    for (const LaneLink& link : links[i]) {
       for (const int other : {link.first, link.target}) {
         linked[i].push_back(other);
         linked[static_cast<std::size_t>(other)].push_back(static_cast<int>(i));
@@ -115,20 +116,18 @@ LaneTopology::LaneTopology(std::vector<LaneRecord> records) {
     related[i].push_back(static_cast<int>(i));
     sort_unique(related[i]);
     sort_unique(linked[i]);
-    lanes_[i].related = std::move(related[i]);
     lanes_[i].person_reach = std::move(linked[i]);
-  }
-  for (const TopologyLane& l : lanes_) {
     constexpr std::size_t kMax = std::numeric_limits<std::uint16_t>::max();
-    if (l.links.size() > kMax || l.related.size() > kMax) {
-      throw std::length_error("lane '" + l.id + "' has more than 65535 links or related lanes");
+    if (links[i].size() > kMax || related[i].size() > kMax) {
+      throw std::length_error("lane '" + lanes_[i].id +
+                              "' has more than 65535 links or related lanes");
     }
-    packed_.push_back({l.total_length, static_cast<std::uint32_t>(links_.size()),
+    packed_.push_back({lanes_[i].total_length, static_cast<std::uint32_t>(links_.size()),
                        static_cast<std::uint32_t>(related_.size()),
-                       static_cast<std::uint16_t>(l.links.size()),
-                       static_cast<std::uint16_t>(l.related.size()), l.kind});
-    links_.insert(links_.end(), l.links.begin(), l.links.end());
-    related_.insert(related_.end(), l.related.begin(), l.related.end());
+                       static_cast<std::uint16_t>(links[i].size()),
+                       static_cast<std::uint16_t>(related[i].size()), lanes_[i].kind});
+    links_.insert(links_.end(), links[i].begin(), links[i].end());
+    related_.insert(related_.end(), related[i].begin(), related[i].end());
   }
 }
 

@@ -355,7 +355,8 @@ risk::Vec2 point_on_lane(const TopologyLane& lane, double s) {
 const TopologyLane* RoadContext::lane_before(const Track& k) const {
   if (k.previous < 0) return nullptr;
   const TopologyLane& p = topology_.lane(k.previous);
-  const bool leads_here = std::any_of(p.links.begin(), p.links.end(),
+  const std::span<const LaneLink> links = topology_.links(k.previous);
+  const bool leads_here = std::any_of(links.begin(), links.end(),
                                       [&](const LaneLink& l) { return l.first == k.lane; });
   return leads_here && p.shape.size() >= 2 ? &p : nullptr;
 }

@@ -42,8 +42,6 @@ struct TopologyLane {
   double total_length = 0;         ///< arclength.back(), kept beside width (read every step) [m]
   std::vector<risk::Vec2> shape;   ///< centre line, network coordinates [m]
   std::vector<double> arclength;   ///< cumulative along `shape`, from 0
-  std::vector<LaneLink> links;     ///< in SUMO's order
-  std::vector<int> related;        ///< sorted lane indices, this lane included
   std::vector<int> person_reach;   ///< sorted: where a person on it may be within seconds
 
   double length() const { return total_length; }
@@ -75,9 +73,10 @@ class LaneTopology {
   /// Index of an edge id; −1 when unknown.
   int edge_index(std::string_view id) const;
   const TopologyLane& lane(int index) const { return lanes_[static_cast<std::size_t>(index)]; }
-  /// lane(index).length(), .kind and .links, from tables packed for what reads them every
-  /// step (the walk along each vehicle's route, the pair filter): a cache line holds several
-  /// lanes' entries, where each TopologyLane spreads over several lines of its own.
+  /// lane(index).length() and .kind, and the lane's links in SUMO's order, from tables packed
+  /// for what reads them every step (the walk along each vehicle's route, the pair filter): a
+  /// cache line holds several lanes' entries, where each TopologyLane spreads over several
+  /// lines of its own.
   double length(int index) const { return packed_[static_cast<std::size_t>(index)].length; }
   LaneKind kind(int index) const { return packed_[static_cast<std::size_t>(index)].kind; }
   std::span<const LaneLink> links(int index) const {
@@ -101,6 +100,7 @@ class LaneTopology {
     std::uint16_t links, related;
     LaneKind kind;
   };
+  // Sorted lane indices, the lane itself included.
   std::span<const int> related_lanes(int index) const {
     const Packed& p = packed_[static_cast<std::size_t>(index)];
     return {related_.data() + p.first_related, p.related};
