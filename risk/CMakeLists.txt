@@ -32,6 +32,7 @@ add_library(fraccol_risk
   src/reference_kernel.cc
   src/fast_kernel.cc
   src/road_path.cc
+  src/broad_phase.cc
   src/conflict_detector.cc
   src/trajectory_store.cc
   src/scorer.cc

@@ -2,18 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
+
+#include "fraccol/risk/broad_phase.h"
 
 namespace fraccol::risk {
 namespace {
@@ -23,22 +23,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTimeSlack = 1e-9;
 // Added to every conservative bound so that rounding cannot make it exclude a true overlap. [m]
 constexpr double kBoundSlack = 1e-6;
-// An agent whose swept footprint spans more cells than this is paired with every agent by
-// its bounding box instead of being hashed (keeps a runaway speed from flooding the grid).
-constexpr std::int64_t kMaxCellsPerAgent = 64;
 // Time slices of the predicted interval: a pair is tested only if its swept boxes meet within
 // one slice, and a turning agent's motion is bounded slice by slice (see Motion), its bound's
 // drift growing with the square of the slice's duration.
 constexpr std::size_t kSlices = 4;
-
-// ⌊x⌋ without a library call (std::floor is one unless SSE4.1 is enabled), saturated to
-// ±2³⁰ so that infinite, huge or NaN times and coordinates convert without undefined behaviour.
-std::int32_t floor_to_int(double x) {
-  constexpr double kLimit = 1 << 30;
-  const double clamped = x > kLimit ? kLimit : (x > -kLimit ? x : -kLimit);
-  const auto i = static_cast<std::int32_t>(clamped);
-  return i - static_cast<std::int32_t>(clamped < i);
-}
 
 // One agent's constants for the step: the pose now and what its prediction needs.
 struct Agent {
@@ -130,10 +118,6 @@ bool poses_overlap(const Agent& a, const Pose& pa, const Agent& b, const Pose& p
          (reach[3] - std::abs(d[3]) > kTouchTolerance);
 }
 
-struct Aabb {
-  double x0, y0, x1, y1;
-};
-
 Aabb merge(const Aabb& a, const Aabb& b) {
   return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
           std::max(a.y1, b.y1)};
@@ -189,10 +173,6 @@ Aabb box_over(const Bound& b, double t_begin, double t_end) {
           std::max(p0.x(), p1.x()) + b.reach_x, std::max(p0.y(), p1.y()) + b.reach_y};
 }
 
-bool overlap(const Aabb& a, const Aabb& b) {
-  return (a.x0 <= b.x1) & (b.x0 <= a.x1) & (a.y0 <= b.y1) & (b.y0 <= a.y1);
-}
-
 // Times within [t_begin, t_end] at which the bounding boxes of `a` and `b`, grown by
 // `margin`, overlap: the separating-axis test over the four face normals, each axis giving the
 // open time interval in which the projections of the two translating boxes overlap. Empty
@@ -227,24 +207,6 @@ TimeInterval overlap_times(const Motion& a, const Motion& b, double margin, doub
     out.hi = std::min(out.hi, std::max(t1, t2));
   }
   return out;
-}
-
-// One agent in one cell, with what the pair test needs so that it reads no other memory.
-// One cell an agent's box touches; 16 bytes, so that the table of a step stays small (its
-// box is read from the agent's, which the cache holds).
-struct CellEntry {
-  std::int32_t ix, iy;  // the cell
-  std::uint32_t agent;
-  // Bit 0: the cell is in the lowest column the agent's box touches; bit 1: in its lowest row.
-  std::uint32_t lowest : 2;
-  std::uint32_t bucket : 30;
-};
-
-std::uint32_t cell_hash(std::int32_t ix, std::int32_t iy) {
-  std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-                    static_cast<std::uint32_t>(iy);
-  h *= 0x9E3779B97F4A7C15ull;  // Fibonacci hashing: the high bits mix both coordinates
-  return static_cast<std::uint32_t>(h >> 32);
 }
 
 struct OpenEpisode {
@@ -289,7 +251,7 @@ OrientedBox predicted_box(const AgentSnapshot& agent, double t) {
 }
 
 struct ConflictDetector::Impl {
-  explicit Impl(DetectorConfig c) : config(checked(c)) {
+  explicit Impl(DetectorConfig c) : config(checked(c)), broad(config.cell) {
     // A TTC in (t_{k−1}, t_k] is below the threshold only if t_{k−1} is: later samples can
     // never make a step hot, so prediction stops at k = ⌈threshold/sample⌉.
     const double dt = config.sample;
@@ -326,12 +288,7 @@ struct ConflictDetector::Impl {
   std::vector<Pose> poses;    // rows of last_sample + 1 predicted poses of turning agents
   int pose_rows = 0;
 
-  // Broad phase, reused across steps.
-  std::vector<CellEntry> entries;
-  std::vector<CellEntry> sorted;
-  std::vector<std::uint32_t> bucket_start;
-  std::vector<std::uint32_t> cursor;
-  std::vector<std::uint32_t> unhashed;  // agents too large for the grid
+  BroadPhase broad;  // kept across steps
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // agents, any order
 
   std::vector<std::uint64_t> seen;  // per handle: last step at which it was present
@@ -345,8 +302,6 @@ struct ConflictDetector::Impl {
   void prepare(std::span<const AgentSnapshot> snapshot, const PathSource* paths);
   void predict_along(std::uint32_t i, std::array<Aabb, kSlices>& slices);
   Pose pose_along(std::uint32_t i, double t) const;
-  double cell_size() const;
-  void find_candidates();
   const Pose* sample_row(std::uint32_t i);
   int first_overlap(std::uint32_t i, std::uint32_t j, const TimeInterval& window, int k_begin,
                     int k_end);
@@ -457,87 +412,6 @@ void ConflictDetector::Impl::predict_along(std::uint32_t i, std::array<Aabb, kSl
     const Vec2 centre(0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1));
     motions.push_back({centre, Vec2::UnitX(), Vec2::Zero(), 0.5 * (box.x1 - box.x0),
                        0.5 * (box.y1 - box.y0)});
-  }
-}
-
-// The mean larger side of the swept footprints: most footprints then touch a handful of
-// cells, and a cell holds few footprints that do not reach each other.
-double ConflictDetector::Impl::cell_size() const {
-  if (config.cell > 0) return config.cell;
-  double sum = 0;
-  for (const Aabb& b : aabbs) sum += std::max(b.x1 - b.x0, b.y1 - b.y0);
-  return aabbs.empty() ? 1.0 : std::max(sum / static_cast<double>(aabbs.size()), 1e-3);
-}
-
-// Uniform grid hashed into a flat table by counting sort; a pair is reported in the one
-// cell holding the lower-left corner of the intersection of its boxes, so no pair is
-// reported twice and no set is needed to deduplicate.
-void ConflictDetector::Impl::find_candidates() {
-  candidates.clear();
-  entries.clear();
-  unhashed.clear();
-  const double inv = 1 / cell_size();
-  auto cell = [inv](double x) { return floor_to_int(x * inv); };
-  for (std::uint32_t i = 0; i < aabbs.size(); ++i) {
-    const Aabb& b = aabbs[i];
-    const std::int32_t ix0 = cell(b.x0), ix1 = cell(b.x1), iy0 = cell(b.y0), iy1 = cell(b.y1);
-    if ((std::int64_t{ix1} - ix0 + 1) * (std::int64_t{iy1} - iy0 + 1) > kMaxCellsPerAgent) {
-      unhashed.push_back(i);
-      continue;
-    }
-    for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
-      for (std::int32_t iy = iy0; iy <= iy1; ++iy) {
-        entries.push_back({ix, iy, i, (ix == ix0 ? 1u : 0u) | (iy == iy0 ? 2u : 0u), 0});
-      }
-    }
-  }
-
-  const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(16, 2 * entries.size()));
-  assert(buckets < (std::size_t{1} << 30) && "a bucket index fits its 30 bits");
-  const auto mask = static_cast<std::uint32_t>(buckets - 1);
-  bucket_start.assign(buckets + 1, 0);
-  for (CellEntry& e : entries) {
-    e.bucket = cell_hash(e.ix, e.iy) & mask;
-    ++bucket_start[e.bucket + 1];
-  }
-  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
-  cursor.assign(bucket_start.begin(), bucket_start.end() - 1);
-  sorted.resize(entries.size());
-  for (const CellEntry& e : entries) sorted[cursor[e.bucket]++] = e;
-
-  // Every pair in a bucket is written and kept only if reported: the outcomes are
-  // unpredictable, a branch per pair would cost more than the tests (hence also & for &&).
-  const CellEntry* table = sorted.data();
-  const Aabb* boxes = aabbs.data();
-  std::size_t n = 0;
-  for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
-    const std::uint32_t end = bucket_start[bucket + 1];
-    for (std::uint32_t p = bucket_start[bucket]; p + 1 < end; ++p) {
-      if (n + (end - p) > candidates.size()) candidates.resize(2 * (n + (end - p)));
-      std::pair<std::uint32_t, std::uint32_t>* out = candidates.data();
-      const CellEntry& e = table[p];
-      const Aabb& box = boxes[e.agent];
-      for (std::uint32_t q = p + 1; q < end; ++q) {
-        const CellEntry& f = table[q];
-        // The cell of the intersection's lower-left corner is the larger of the two
-        // lower-left cells, the floor being monotonic: the lowest column of one box and the
-        // lowest row of one.
-        const bool report = (e.ix == f.ix) & (e.iy == f.iy) & ((e.lowest | f.lowest) == 3) &
-                            overlap(box, boxes[f.agent]);
-        out[n] = {e.agent, f.agent};
-        n += report;
-      }
-    }
-  }
-  candidates.resize(n);
-
-  // Unhashed agents against all others; a pair of two unhashed agents once.
-  for (const std::uint32_t i : unhashed) {
-    for (std::uint32_t j = 0; j < aabbs.size(); ++j) {
-      const bool j_unhashed = std::binary_search(unhashed.begin(), unhashed.end(), j);
-      if (j == i || (j_unhashed && j < i) || !overlap(aabbs[i], aabbs[j])) continue;
-      candidates.emplace_back(i, j);
-    }
   }
 }
 
@@ -679,7 +553,7 @@ std::vector<Episode> ConflictDetector::Impl::step(double t,
   last_t = t;
   ++step_count;
   prepare(snapshot, paths);
-  find_candidates();
+  broad.find(handles, aabbs, candidates);
   narrow_pairs = 0;
   filtered_pairs = 0;
   for (const auto& [x, y] : candidates) {
