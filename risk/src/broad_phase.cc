@@ -39,7 +39,8 @@ double mean_extent(std::span<const Aabb> boxes) {
 
 }  // namespace
 
-BroadPhase::Range BroadPhase::range_of(const Aabb& b) const {
+// Inlined: called once per agent and step, its call cost as much as its four floors.
+[[gnu::always_inline]] inline BroadPhase::Range BroadPhase::range_of(const Aabb& b) const {
   return {floor_to_int(b.x0 * inv_cell_), floor_to_int(b.y0 * inv_cell_),
           floor_to_int(b.x1 * inv_cell_), floor_to_int(b.y1 * inv_cell_)};
 }

@@ -148,7 +148,9 @@ struct Bound {
   double reach_y;
 };
 
-Bound bound_motion(const Agent& a, const Pose& start, double t0, double duration) {
+// Inlined: its 128-byte result is otherwise returned through memory, per agent and step.
+[[gnu::always_inline]] inline Bound bound_motion(const Agent& a, const Pose& start, double t0,
+                                                double duration) {
   const double turn = std::abs(a.yaw_rate) * duration;
   const double s = turn == 0 ? 0 : std::sin(std::min(turn, std::numbers::pi / 2));
   const double reach = std::abs(a.speed) * duration;
@@ -164,13 +166,28 @@ Bound bound_motion(const Agent& a, const Pose& start, double t0, double duration
           std::min(l * std::abs(u.y()) + w * std::abs(u.x()), a.radius) + drift + kBoundSlack};
 }
 
+// Axis-aligned box around everything `b` covers while its centre is on the segment p0–p1.
+Aabb box_between(const Bound& b, const Vec2& p0, const Vec2& p1) {
+  return {std::min(p0.x(), p1.x()) - b.reach_x, std::min(p0.y(), p1.y()) - b.reach_y,
+          std::max(p0.x(), p1.x()) + b.reach_x, std::max(p0.y(), p1.y()) + b.reach_y};
+}
+
 // Axis-aligned box around everything `b` covers over [t_begin, t_end]: the segment swept by
 // the centre, widened.
 Aabb box_over(const Bound& b, double t_begin, double t_end) {
-  const Vec2 p0 = b.motion.origin + t_begin * b.motion.vel;
-  const Vec2 p1 = b.motion.origin + t_end * b.motion.vel;
-  return {std::min(p0.x(), p1.x()) - b.reach_x, std::min(p0.y(), p1.y()) - b.reach_y,
-          std::max(p0.x(), p1.x()) + b.reach_x, std::max(p0.y(), p1.y()) + b.reach_y};
+  return box_between(b, b.motion.origin + t_begin * b.motion.vel,
+                     b.motion.origin + t_end * b.motion.vel);
+}
+
+// box_over(b, t[p], t[p + 1]) for every time slice p, each end point computed once.
+void boxes_over_slices(const Bound& b, const std::array<double, kSlices + 1>& t,
+                       std::array<Aabb, kSlices>& out) {
+  Vec2 p0 = b.motion.origin + t[0] * b.motion.vel;
+  for (std::size_t p = 0; p < kSlices; ++p) {
+    const Vec2 p1 = b.motion.origin + t[p + 1] * b.motion.vel;
+    out[p] = box_between(b, p0, p1);
+    p0 = p1;
+  }
 }
 
 // Times within [t_begin, t_end] at which the bounding boxes of `a` and `b`, grown by
@@ -261,6 +278,7 @@ struct ConflictDetector::Impl {
     span = last_sample * dt;
     for (std::size_t p = 0; p <= kSlices; ++p) {
       slice_end.push_back(static_cast<int>(p) * last_sample / static_cast<int>(kSlices));
+      slice_t[p] = slice_end[p] * dt;
     }
   }
 
@@ -269,6 +287,7 @@ struct ConflictDetector::Impl {
   double span;      // last_sample·sample: the predicted interval [s]
   // Time slice p spans samples slice_end[p]..slice_end[p + 1] (some empty on short spans).
   std::vector<int> slice_end;
+  std::array<double, kSlices + 1> slice_t;  // slice_end[p]·sample [s]
 
   std::uint64_t step_count = 0;
   double last_t = -kInf;
@@ -325,18 +344,20 @@ struct ConflictDetector::Impl {
 
 void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
                                      const PathSource* paths) {
-  agents.clear();
-  handles.clear();
+  // Every per-agent table gets its row written below: sized once, not grown agent by agent.
+  const std::size_t n = snapshot.size();
+  agents.resize(n);
+  handles.resize(n);
+  first_motion.resize(n);
+  turning.resize(n);
+  roads.resize(n);
+  slice_boxes.resize(n);
+  aabbs.resize(n);
   motions.clear();
-  first_motion.clear();
-  turning.clear();
-  roads.clear();
-  slice_boxes.clear();
-  aabbs.clear();
-  pose_row.assign(snapshot.size(), -1);
+  pose_row.assign(n, -1);
   pose_rows = 0;
-  const double dt = config.sample;
-  for (const AgentSnapshot& s : snapshot) {
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const AgentSnapshot& s = snapshot[i];
     assert(s.handle >= 0 && "handles are non-negative");
     const auto h = static_cast<std::size_t>(s.handle);
     if (h >= seen.size()) seen.resize(h + 1, 0);
@@ -344,20 +365,20 @@ void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
     seen[h] = step_count;
     const PathPrediction prediction = paths != nullptr ? paths->prediction(s.handle)
                                                        : PathPrediction{};
-    Agent& a = agents.emplace_back(agent_of(s));
+    Agent& a = agents[i] = agent_of(s);
     if (prediction.kind == PathKind::kStraight) a.yaw_rate = 0;
     const bool along = prediction.kind == PathKind::kAlong && a.speed >= 0;
-    handles.push_back(s.handle);
-    first_motion.push_back(static_cast<std::uint32_t>(motions.size()));
-    turning.push_back(a.yaw_rate != 0 || along);
-    roads.push_back(along ? prediction.path : RoadPath{});
-    std::array<Aabb, kSlices>& slices = slice_boxes.emplace_back();
+    handles[i] = s.handle;
+    first_motion[i] = static_cast<std::uint32_t>(motions.size());
+    turning[i] = a.yaw_rate != 0 || along;
+    roads[i] = along ? prediction.path : RoadPath{};
+    std::array<Aabb, kSlices>& slices = slice_boxes[i];
     if (along) {
-      predict_along(static_cast<std::uint32_t>(agents.size() - 1), slices);
-    } else if (turning.back()) {
+      predict_along(i, slices);
+    } else if (turning[i]) {
       for (std::size_t p = 0; p < kSlices; ++p) {
-        const double t0 = slice_end[p] * dt;
-        const double t1 = slice_end[p + 1] * dt;
+        const double t0 = slice_t[p];
+        const double t1 = slice_t[p + 1];
         const Bound slice = bound_motion(a, pose_at(a, t0), t0, t1 - t0);
         motions.push_back(slice.motion);
         slices[p] = box_over(slice, t0, t1);
@@ -365,12 +386,10 @@ void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
     } else {
       const Bound whole = bound_motion(a, {a.p, a.u}, 0, span);
       motions.push_back(whole.motion);
-      for (std::size_t p = 0; p < kSlices; ++p) {
-        slices[p] = box_over(whole, slice_end[p] * dt, slice_end[p + 1] * dt);
-      }
+      boxes_over_slices(whole, slice_t, slices);
     }
-    aabbs.push_back(slices[0]);
-    for (const Aabb& box : slices) aabbs.back() = merge(aabbs.back(), box);
+    aabbs[i] = slices[0];
+    for (const Aabb& box : slices) aabbs[i] = merge(aabbs[i], box);
   }
 }
 
@@ -482,7 +501,7 @@ double ConflictDetector::Impl::time_to_collision(std::uint32_t i, std::uint32_t 
     const Motion& ma = motions[first_motion[i] + (turning[i] ? p : 0)];
     const Motion& mb = motions[first_motion[j] + (turning[j] ? p : 0)];
     const TimeInterval window =
-        overlap_times(ma, mb, kBoundSlack, slice_end[p] * dt, slice_end[p + 1] * dt);
+        overlap_times(ma, mb, kBoundSlack, slice_t[p], slice_t[p + 1]);
     k = first_overlap(i, j, window, slice_end[p], slice_end[p + 1]);
   }
   if (k <= 0) return k == 0 ? 0 : kInf;
