@@ -173,14 +173,15 @@ std::span<const AgentSnapshot> TrajectoryStore::record(double t,
   assert(t > s.last_t && "step times increase");
   s.last_t = t;
   ++s.step;
-  s.snapshot.clear();
-  // The new frame is filled while the previous one still names who was present.
+  // The new frame is filled while the previous one still names who was present. Its tables
+  // and the snapshot get a row per agent: sized once, not grown agent by agent.
   const std::uint64_t previous_step = s.step - 1;
   Frame& f = s.push_frame();
   f.step = s.step;
   f.t = t;
-  f.samples.clear();
-  f.handles.clear();
+  f.samples.resize(agents.size());
+  f.handles.resize(agents.size());
+  s.snapshot.resize(agents.size());
   const Frame* previous = s.count > 1 ? &s.frame(s.count - 2) : nullptr;
   std::size_t hint = 0;
   // The first read of an agent's History is otherwise a cache miss (the simulator's step has
@@ -188,7 +189,8 @@ std::span<const AgentSnapshot> TrajectoryStore::record(double t,
   // the one as far ahead in the previous frame (a stable order), so its History is fetched
   // while this one is worked on.
   constexpr std::size_t kAhead = 8;
-  for (const AgentObservation& o : agents) {
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const AgentObservation& o = agents[i];
     if (previous != nullptr && hint + kAhead < previous->handles.size()) {
       const auto* ahead = reinterpret_cast<const char*>(
           &s.agents[static_cast<std::size_t>(previous->handles[hint + kAhead])]);
@@ -204,12 +206,11 @@ std::span<const AgentSnapshot> TrajectoryStore::record(double t,
     a.last_t = t;
     a.last_heading = o.heading;
     a.last_step = s.step;
-    a.slot = f.samples.size();
-    f.samples.push_back({t, o.x, o.y, o.heading, o.speed});
-    f.handles.push_back(h);
-    s.snapshot.push_back(
-        {h, a.type, OrientedBox{Vec2(o.x, o.y), o.heading, a.length, a.width}, o.speed, yaw_rate,
-         o.u});
+    a.slot = i;
+    f.samples[i] = {t, o.x, o.y, o.heading, o.speed};
+    f.handles[i] = h;
+    s.snapshot[i] = {h, a.type, OrientedBox{Vec2(o.x, o.y), o.heading, a.length, a.width},
+                     o.speed, yaw_rate, o.u};
   }
   f.slot_of.assign(s.agents.size(), -1);
   for (std::size_t i = 0; i < f.handles.size(); ++i) {

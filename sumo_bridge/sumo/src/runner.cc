@@ -183,11 +183,11 @@ class Run {
 
   void detect(double t, const std::vector<SumoAgent>& agents) {
     keep_samples_of_late_cases(t);
-    observations_.clear();
-    for (const SumoAgent& a : agents) {
-      observations_.push_back(risk::AgentObservation{a.id, a.type, a.length, a.width, a.state.x,
-                                                     a.state.y, a.state.heading, a.state.speed,
-                                                     a.u});
+    observations_.resize(agents.size());  // a row per agent, written in place
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const SumoAgent& a = agents[i];
+      observations_[i] = {a.id, a.type, a.length, a.width, a.state.x, a.state.y,
+                          a.state.heading, a.state.speed, a.u};
     }
     const std::span<const risk::AgentSnapshot> snapshots = store_.record(t, observations_);
     road_.update(t, agents, snapshots);
