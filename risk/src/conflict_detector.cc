@@ -388,8 +388,9 @@ void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
       motions.push_back(whole.motion);
       boxes_over_slices(whole, slice_t, slices);
     }
-    aabbs[i] = slices[0];
-    for (const Aabb& box : slices) aabbs[i] = merge(aabbs[i], box);
+    Aabb all = slices[0];  // in registers: the tables could alias for all the compiler knows
+    for (const Aabb& box : slices) all = merge(all, box);
+    aabbs[i] = all;
   }
 }
 
