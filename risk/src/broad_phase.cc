@@ -11,10 +11,12 @@ namespace {
 // An agent whose box spans more cells than this is paired with every agent by its box instead
 // of being listed (keeps a runaway speed from flooding the grid).
 constexpr std::int64_t kMaxCellsPerAgent = 64;
-// The grid is cleared (and refilled as agents are listed) once it holds this many cells per
-// listed entry, most of them empty: cells agents have left.
+// The grid is cleared (and refilled as agents are listed) once it holds this many cells, or
+// room for this many members, per listed entry: most of them cells agents have left, or room
+// left behind by cells that outgrew it.
 constexpr std::size_t kCellsPerEntry = 4;
 constexpr std::size_t kMinCells = 1024;
+constexpr std::uint32_t kFirstCapacity = 4;  // members a new cell has room for
 
 std::uint32_t cell_hash(std::int32_t ix, std::int32_t iy) {
   std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
@@ -62,7 +64,8 @@ std::uint32_t BroadPhase::cell_index(std::int32_t ix, std::int32_t iy) {
     if (c.ix == ix && c.iy == iy) return table_[slot] - 1;
   }
   table_[slot] = static_cast<std::uint32_t>(cells_.size()) + 1;
-  cells_.push_back({ix, iy, {}});
+  cells_.push_back({ix, iy, static_cast<std::uint32_t>(members_.size()), 0, kFirstCapacity});
+  members_.resize(members_.size() + kFirstCapacity);
   return table_[slot] - 1;
 }
 
@@ -70,8 +73,16 @@ void BroadPhase::list(std::uint32_t key, const Range& r) {
   assert(key < (std::uint32_t{1} << 30) && "a key fits beside its two bits");
   for (std::int32_t ix = r.ix0; ix <= r.ix1; ++ix) {
     for (std::int32_t iy = r.iy0; iy <= r.iy1; ++iy) {
-      cells_[cell_index(ix, iy)].members.push_back(key << 2 | (ix == r.ix0 ? 1u : 0u) |
-                                                   (iy == r.iy0 ? 2u : 0u));
+      Cell& c = cells_[cell_index(ix, iy)];
+      if (c.count == c.capacity) {  // moves to twice the room at the end
+        const auto first = static_cast<std::uint32_t>(members_.size());
+        members_.resize(members_.size() + 2 * c.capacity);
+        std::copy_n(members_.begin() + c.first, c.count, members_.begin() + first);
+        c.first = first;
+        c.capacity *= 2;
+      }
+      members_[c.first + c.count++] =
+          key << 2 | (ix == r.ix0 ? 1u : 0u) | (iy == r.iy0 ? 2u : 0u);
     }
   }
   Agent& a = agents_[key];
@@ -85,12 +96,12 @@ void BroadPhase::unlist(std::uint32_t key) {
   const Range& r = a.range;
   for (std::int32_t ix = r.ix0; ix <= r.ix1; ++ix) {
     for (std::int32_t iy = r.iy0; iy <= r.iy1; ++iy) {
-      std::vector<std::uint32_t>& m = cells_[cell_index(ix, iy)].members;
-      const auto it = std::find_if(m.begin(), m.end(),
-                                   [key](std::uint32_t e) { return e >> 2 == key; });
-      assert(it != m.end() && "a listed agent is in every cell of its range");
-      *it = m.back();
-      m.pop_back();
+      Cell& c = cells_[cell_index(ix, iy)];
+      std::uint32_t* m = members_.data() + c.first;
+      std::uint32_t* it = std::find_if(m, m + c.count,
+                                       [key](std::uint32_t e) { return e >> 2 == key; });
+      assert(it != m + c.count && "a listed agent is in every cell of its range");
+      *it = m[--c.count];
     }
   }
   a.listed = false;
@@ -99,6 +110,7 @@ void BroadPhase::unlist(std::uint32_t key) {
 
 void BroadPhase::clear_grid() {
   cells_.clear();
+  members_.clear();
   table_.clear();
   for (Agent& a : agents_) a.listed = false;
   listed_entries_ = 0;
@@ -116,13 +128,20 @@ void BroadPhase::find(std::span<const int> keys, std::span<const Aabb> boxes,
     cell_ = mean;
     inv_cell_ = 1 / cell_;
     clear_grid();
-  } else if (cells_.size() > kCellsPerEntry * listed_entries_ + kMinCells) {
+  } else if (cells_.size() > kCellsPerEntry * listed_entries_ + kMinCells ||
+             members_.size() > kCellsPerEntry * kFirstCapacity * listed_entries_ + kMinCells) {
     clear_grid();
   }
 
-  // Each agent present moves in the grid only if its range of cells changed.
+  // Each agent present moves in the grid only if its range of cells changed. Its record is
+  // read in key order, not memory order, and SUMO's step has evicted it: ask for the record a
+  // few agents ahead.
+  constexpr std::size_t kAhead = 8;
   for (std::uint32_t i = 0; i < keys.size(); ++i) {
     assert(keys[i] >= 0 && "keys are non-negative");
+    if (i + kAhead < keys.size() && static_cast<std::size_t>(keys[i + kAhead]) < agents_.size()) {
+      __builtin_prefetch(&agents_[static_cast<std::size_t>(keys[i + kAhead])]);
+    }
     const auto key = static_cast<std::uint32_t>(keys[i]);
     if (key >= agents_.size()) {
       agents_.resize(key + 1);
@@ -154,11 +173,11 @@ void BroadPhase::find(std::span<const int> keys, std::span<const Aabb> boxes,
   const std::uint32_t* index = index_.data();
   std::size_t n = 0;
   for (const Cell& c : cells_) {
-    const std::size_t m = c.members.size();
+    const std::size_t m = c.count;
     if (m < 2) continue;
     if (n + m * (m - 1) / 2 > pairs.size()) pairs.resize(2 * (n + m * (m - 1) / 2));
     std::pair<std::uint32_t, std::uint32_t>* out = pairs.data();
-    const std::uint32_t* member = c.members.data();
+    const std::uint32_t* member = members_.data() + c.first;
     for (std::size_t p = 0; p + 1 < m; ++p) {
       const std::uint32_t e = member[p];
       const std::uint32_t i = index[e >> 2];

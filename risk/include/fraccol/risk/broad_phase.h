@@ -51,13 +51,16 @@ class BroadPhase {
     std::int32_t ix0, iy0, ix1, iy1;
     bool operator==(const Range&) const = default;
   };
+  // A cell's agents are members_[first, first + count), room for `capacity`: one array for all
+  // cells, so that the step's walk over them reads memory in order (a vector per cell would
+  // scatter them over the heap, where SUMO's step has evicted them). Each member is
+  // key << 2 | bit 0 "the cell is in the lowest column the agent's box touches" | bit 1 "in
+  // its lowest row".
   struct Cell {
     std::int32_t ix, iy;
-    // Agents listed in it: key << 2 | bit 0 "the cell is in the lowest column the agent's box
-    // touches" | bit 1 "in its lowest row".
-    std::vector<std::uint32_t> members;
+    std::uint32_t first, count, capacity;
   };
-  struct Agent {
+  struct alignas(32) Agent {  // in one cache line: its first read is a miss
     std::uint64_t call = 0;  // the last call it was present in
     bool listed = false;     // in the grid over `range`
     Range range{};
@@ -78,6 +81,7 @@ class BroadPhase {
   std::vector<std::uint32_t> index_;        // by key: its index in this call's boxes
   std::vector<int> previous_keys_;          // the last call's keys
   std::vector<Cell> cells_;                 // every cell in use since the grid was cleared
+  std::vector<std::uint32_t> members_;      // the cells' members, cell after cell
   std::vector<std::uint32_t> table_;        // open addressing: cell index + 1, 0 empty
   std::vector<std::uint32_t> unhashed_;     // this call's agents too large for the grid
 };
