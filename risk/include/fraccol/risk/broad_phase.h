@@ -41,8 +41,9 @@ class BroadPhase {
 
   /// Sets `pairs` to the index pairs (i, j) of `boxes` that overlap, each unordered pair once,
   /// in no particular order. `keys[i]` names the agent of `boxes[i]`: distinct within a call,
-  /// ≥ 0 and small (an index into per-agent tables), and the same agent from call to call as
-  /// long as it is present in consecutive calls (the detector's handles).
+  /// ≥ 0 and small (an index into per-agent tables). The grid remembers each key's cells, so
+  /// the work is least when an agent keeps its key from call to call (the detector's handles);
+  /// the pairs found do not depend on it.
   void find(std::span<const int> keys, std::span<const Aabb> boxes,
             std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs);
 
