@@ -42,7 +42,9 @@ struct DetectorConfig {
   double ttc_threshold = 3.0;
   /// An episode closes at the first step at least this long after its last hot step [s].
   double grace = 1.0;
-  /// Broad-phase grid cell size [m]; 0 picks the mean extent of the swept footprints.
+  /// Broad-phase grid cell size [m]; 0 picks the mean extent of the swept footprints, and
+  /// picks it again when that mean drifts by more than a factor 2 (the pairs found do not
+  /// depend on it).
   double cell = 0.0;
 };
 
