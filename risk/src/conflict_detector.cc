@@ -2,18 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
+
+#include "fraccol/risk/broad_phase.h"
 
 namespace fraccol::risk {
 namespace {
@@ -23,22 +23,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTimeSlack = 1e-9;
 // Added to every conservative bound so that rounding cannot make it exclude a true overlap. [m]
 constexpr double kBoundSlack = 1e-6;
-// An agent whose swept footprint spans more cells than this is paired with every agent by
-// its bounding box instead of being hashed (keeps a runaway speed from flooding the grid).
-constexpr std::int64_t kMaxCellsPerAgent = 64;
 // Time slices of the predicted interval: a pair is tested only if its swept boxes meet within
 // one slice, and a turning agent's motion is bounded slice by slice (see Motion), its bound's
 // drift growing with the square of the slice's duration.
 constexpr std::size_t kSlices = 4;
-
-// ⌊x⌋ without a library call (std::floor is one unless SSE4.1 is enabled), saturated to
-// ±2³⁰ so that infinite, huge or NaN times and coordinates convert without undefined behaviour.
-std::int32_t floor_to_int(double x) {
-  constexpr double kLimit = 1 << 30;
-  const double clamped = x > kLimit ? kLimit : (x > -kLimit ? x : -kLimit);
-  const auto i = static_cast<std::int32_t>(clamped);
-  return i - static_cast<std::int32_t>(clamped < i);
-}
 
 // One agent's constants for the step: the pose now and what its prediction needs.
 struct Agent {
@@ -130,10 +118,6 @@ bool poses_overlap(const Agent& a, const Pose& pa, const Agent& b, const Pose& p
          (reach[3] - std::abs(d[3]) > kTouchTolerance);
 }
 
-struct Aabb {
-  double x0, y0, x1, y1;
-};
-
 Aabb merge(const Aabb& a, const Aabb& b) {
   return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1),
           std::max(a.y1, b.y1)};
@@ -164,7 +148,9 @@ struct Bound {
   double reach_y;
 };
 
-Bound bound_motion(const Agent& a, const Pose& start, double t0, double duration) {
+// Inlined: its 128-byte result is otherwise returned through memory, per agent and step.
+[[gnu::always_inline]] inline Bound bound_motion(const Agent& a, const Pose& start, double t0,
+                                                double duration) {
   const double turn = std::abs(a.yaw_rate) * duration;
   const double s = turn == 0 ? 0 : std::sin(std::min(turn, std::numbers::pi / 2));
   const double reach = std::abs(a.speed) * duration;
@@ -180,17 +166,28 @@ Bound bound_motion(const Agent& a, const Pose& start, double t0, double duration
           std::min(l * std::abs(u.y()) + w * std::abs(u.x()), a.radius) + drift + kBoundSlack};
 }
 
-// Axis-aligned box around everything `b` covers over [t_begin, t_end]: the segment swept by
-// the centre, widened.
-Aabb box_over(const Bound& b, double t_begin, double t_end) {
-  const Vec2 p0 = b.motion.origin + t_begin * b.motion.vel;
-  const Vec2 p1 = b.motion.origin + t_end * b.motion.vel;
+// Axis-aligned box around everything `b` covers while its centre is on the segment p0–p1.
+Aabb box_between(const Bound& b, const Vec2& p0, const Vec2& p1) {
   return {std::min(p0.x(), p1.x()) - b.reach_x, std::min(p0.y(), p1.y()) - b.reach_y,
           std::max(p0.x(), p1.x()) + b.reach_x, std::max(p0.y(), p1.y()) + b.reach_y};
 }
 
-bool overlap(const Aabb& a, const Aabb& b) {
-  return (a.x0 <= b.x1) & (b.x0 <= a.x1) & (a.y0 <= b.y1) & (b.y0 <= a.y1);
+// Axis-aligned box around everything `b` covers over [t_begin, t_end]: the segment swept by
+// the centre, widened.
+Aabb box_over(const Bound& b, double t_begin, double t_end) {
+  return box_between(b, b.motion.origin + t_begin * b.motion.vel,
+                     b.motion.origin + t_end * b.motion.vel);
+}
+
+// box_over(b, t[p], t[p + 1]) for every time slice p, each end point computed once.
+void boxes_over_slices(const Bound& b, const std::array<double, kSlices + 1>& t,
+                       std::array<Aabb, kSlices>& out) {
+  Vec2 p0 = b.motion.origin + t[0] * b.motion.vel;
+  for (std::size_t p = 0; p < kSlices; ++p) {
+    const Vec2 p1 = b.motion.origin + t[p + 1] * b.motion.vel;
+    out[p] = box_between(b, p0, p1);
+    p0 = p1;
+  }
 }
 
 // Times within [t_begin, t_end] at which the bounding boxes of `a` and `b`, grown by
@@ -227,24 +224,6 @@ TimeInterval overlap_times(const Motion& a, const Motion& b, double margin, doub
     out.hi = std::min(out.hi, std::max(t1, t2));
   }
   return out;
-}
-
-// One agent in one cell, with what the pair test needs so that it reads no other memory.
-// One cell an agent's box touches; 16 bytes, so that the table of a step stays small (its
-// box is read from the agent's, which the cache holds).
-struct CellEntry {
-  std::int32_t ix, iy;  // the cell
-  std::uint32_t agent;
-  // Bit 0: the cell is in the lowest column the agent's box touches; bit 1: in its lowest row.
-  std::uint32_t lowest : 2;
-  std::uint32_t bucket : 30;
-};
-
-std::uint32_t cell_hash(std::int32_t ix, std::int32_t iy) {
-  std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-                    static_cast<std::uint32_t>(iy);
-  h *= 0x9E3779B97F4A7C15ull;  // Fibonacci hashing: the high bits mix both coordinates
-  return static_cast<std::uint32_t>(h >> 32);
 }
 
 struct OpenEpisode {
@@ -289,7 +268,7 @@ OrientedBox predicted_box(const AgentSnapshot& agent, double t) {
 }
 
 struct ConflictDetector::Impl {
-  explicit Impl(DetectorConfig c) : config(checked(c)) {
+  explicit Impl(DetectorConfig c) : config(checked(c)), broad(config.cell) {
     // A TTC in (t_{k−1}, t_k] is below the threshold only if t_{k−1} is: later samples can
     // never make a step hot, so prediction stops at k = ⌈threshold/sample⌉.
     const double dt = config.sample;
@@ -299,6 +278,7 @@ struct ConflictDetector::Impl {
     span = last_sample * dt;
     for (std::size_t p = 0; p <= kSlices; ++p) {
       slice_end.push_back(static_cast<int>(p) * last_sample / static_cast<int>(kSlices));
+      slice_t[p] = slice_end[p] * dt;
     }
   }
 
@@ -307,6 +287,7 @@ struct ConflictDetector::Impl {
   double span;      // last_sample·sample: the predicted interval [s]
   // Time slice p spans samples slice_end[p]..slice_end[p + 1] (some empty on short spans).
   std::vector<int> slice_end;
+  std::array<double, kSlices + 1> slice_t;  // slice_end[p]·sample [s]
 
   std::uint64_t step_count = 0;
   double last_t = -kInf;
@@ -326,12 +307,7 @@ struct ConflictDetector::Impl {
   std::vector<Pose> poses;    // rows of last_sample + 1 predicted poses of turning agents
   int pose_rows = 0;
 
-  // Broad phase, reused across steps.
-  std::vector<CellEntry> entries;
-  std::vector<CellEntry> sorted;
-  std::vector<std::uint32_t> bucket_start;
-  std::vector<std::uint32_t> cursor;
-  std::vector<std::uint32_t> unhashed;  // agents too large for the grid
+  BroadPhase broad;  // kept across steps
   std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates;  // agents, any order
 
   std::vector<std::uint64_t> seen;  // per handle: last step at which it was present
@@ -345,8 +321,6 @@ struct ConflictDetector::Impl {
   void prepare(std::span<const AgentSnapshot> snapshot, const PathSource* paths);
   void predict_along(std::uint32_t i, std::array<Aabb, kSlices>& slices);
   Pose pose_along(std::uint32_t i, double t) const;
-  double cell_size() const;
-  void find_candidates();
   const Pose* sample_row(std::uint32_t i);
   int first_overlap(std::uint32_t i, std::uint32_t j, const TimeInterval& window, int k_begin,
                     int k_end);
@@ -370,18 +344,20 @@ struct ConflictDetector::Impl {
 
 void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
                                      const PathSource* paths) {
-  agents.clear();
-  handles.clear();
+  // Every per-agent table gets its row written below: sized once, not grown agent by agent.
+  const std::size_t n = snapshot.size();
+  agents.resize(n);
+  handles.resize(n);
+  first_motion.resize(n);
+  turning.resize(n);
+  roads.resize(n);
+  slice_boxes.resize(n);
+  aabbs.resize(n);
   motions.clear();
-  first_motion.clear();
-  turning.clear();
-  roads.clear();
-  slice_boxes.clear();
-  aabbs.clear();
-  pose_row.assign(snapshot.size(), -1);
+  pose_row.assign(n, -1);
   pose_rows = 0;
-  const double dt = config.sample;
-  for (const AgentSnapshot& s : snapshot) {
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const AgentSnapshot& s = snapshot[i];
     assert(s.handle >= 0 && "handles are non-negative");
     const auto h = static_cast<std::size_t>(s.handle);
     if (h >= seen.size()) seen.resize(h + 1, 0);
@@ -389,20 +365,20 @@ void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
     seen[h] = step_count;
     const PathPrediction prediction = paths != nullptr ? paths->prediction(s.handle)
                                                        : PathPrediction{};
-    Agent& a = agents.emplace_back(agent_of(s));
+    Agent& a = agents[i] = agent_of(s);
     if (prediction.kind == PathKind::kStraight) a.yaw_rate = 0;
     const bool along = prediction.kind == PathKind::kAlong && a.speed >= 0;
-    handles.push_back(s.handle);
-    first_motion.push_back(static_cast<std::uint32_t>(motions.size()));
-    turning.push_back(a.yaw_rate != 0 || along);
-    roads.push_back(along ? prediction.path : RoadPath{});
-    std::array<Aabb, kSlices>& slices = slice_boxes.emplace_back();
+    handles[i] = s.handle;
+    first_motion[i] = static_cast<std::uint32_t>(motions.size());
+    turning[i] = a.yaw_rate != 0 || along;
+    roads[i] = along ? prediction.path : RoadPath{};
+    std::array<Aabb, kSlices>& slices = slice_boxes[i];
     if (along) {
-      predict_along(static_cast<std::uint32_t>(agents.size() - 1), slices);
-    } else if (turning.back()) {
+      predict_along(i, slices);
+    } else if (turning[i]) {
       for (std::size_t p = 0; p < kSlices; ++p) {
-        const double t0 = slice_end[p] * dt;
-        const double t1 = slice_end[p + 1] * dt;
+        const double t0 = slice_t[p];
+        const double t1 = slice_t[p + 1];
         const Bound slice = bound_motion(a, pose_at(a, t0), t0, t1 - t0);
         motions.push_back(slice.motion);
         slices[p] = box_over(slice, t0, t1);
@@ -410,12 +386,11 @@ void ConflictDetector::Impl::prepare(std::span<const AgentSnapshot> snapshot,
     } else {
       const Bound whole = bound_motion(a, {a.p, a.u}, 0, span);
       motions.push_back(whole.motion);
-      for (std::size_t p = 0; p < kSlices; ++p) {
-        slices[p] = box_over(whole, slice_end[p] * dt, slice_end[p + 1] * dt);
-      }
+      boxes_over_slices(whole, slice_t, slices);
     }
-    aabbs.push_back(slices[0]);
-    for (const Aabb& box : slices) aabbs.back() = merge(aabbs.back(), box);
+    Aabb all = slices[0];  // in registers: the tables could alias for all the compiler knows
+    for (const Aabb& box : slices) all = merge(all, box);
+    aabbs[i] = all;
   }
 }
 
@@ -457,87 +432,6 @@ void ConflictDetector::Impl::predict_along(std::uint32_t i, std::array<Aabb, kSl
     const Vec2 centre(0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1));
     motions.push_back({centre, Vec2::UnitX(), Vec2::Zero(), 0.5 * (box.x1 - box.x0),
                        0.5 * (box.y1 - box.y0)});
-  }
-}
-
-// The mean larger side of the swept footprints: most footprints then touch a handful of
-// cells, and a cell holds few footprints that do not reach each other.
-double ConflictDetector::Impl::cell_size() const {
-  if (config.cell > 0) return config.cell;
-  double sum = 0;
-  for (const Aabb& b : aabbs) sum += std::max(b.x1 - b.x0, b.y1 - b.y0);
-  return aabbs.empty() ? 1.0 : std::max(sum / static_cast<double>(aabbs.size()), 1e-3);
-}
-
-// Uniform grid hashed into a flat table by counting sort; a pair is reported in the one
-// cell holding the lower-left corner of the intersection of its boxes, so no pair is
-// reported twice and no set is needed to deduplicate.
-void ConflictDetector::Impl::find_candidates() {
-  candidates.clear();
-  entries.clear();
-  unhashed.clear();
-  const double inv = 1 / cell_size();
-  auto cell = [inv](double x) { return floor_to_int(x * inv); };
-  for (std::uint32_t i = 0; i < aabbs.size(); ++i) {
-    const Aabb& b = aabbs[i];
-    const std::int32_t ix0 = cell(b.x0), ix1 = cell(b.x1), iy0 = cell(b.y0), iy1 = cell(b.y1);
-    if ((std::int64_t{ix1} - ix0 + 1) * (std::int64_t{iy1} - iy0 + 1) > kMaxCellsPerAgent) {
-      unhashed.push_back(i);
-      continue;
-    }
-    for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
-      for (std::int32_t iy = iy0; iy <= iy1; ++iy) {
-        entries.push_back({ix, iy, i, (ix == ix0 ? 1u : 0u) | (iy == iy0 ? 2u : 0u), 0});
-      }
-    }
-  }
-
-  const std::size_t buckets = std::bit_ceil(std::max<std::size_t>(16, 2 * entries.size()));
-  assert(buckets < (std::size_t{1} << 30) && "a bucket index fits its 30 bits");
-  const auto mask = static_cast<std::uint32_t>(buckets - 1);
-  bucket_start.assign(buckets + 1, 0);
-  for (CellEntry& e : entries) {
-    e.bucket = cell_hash(e.ix, e.iy) & mask;
-    ++bucket_start[e.bucket + 1];
-  }
-  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
-  cursor.assign(bucket_start.begin(), bucket_start.end() - 1);
-  sorted.resize(entries.size());
-  for (const CellEntry& e : entries) sorted[cursor[e.bucket]++] = e;
-
-  // Every pair in a bucket is written and kept only if reported: the outcomes are
-  // unpredictable, a branch per pair would cost more than the tests (hence also & for &&).
-  const CellEntry* table = sorted.data();
-  const Aabb* boxes = aabbs.data();
-  std::size_t n = 0;
-  for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
-    const std::uint32_t end = bucket_start[bucket + 1];
-    for (std::uint32_t p = bucket_start[bucket]; p + 1 < end; ++p) {
-      if (n + (end - p) > candidates.size()) candidates.resize(2 * (n + (end - p)));
-      std::pair<std::uint32_t, std::uint32_t>* out = candidates.data();
-      const CellEntry& e = table[p];
-      const Aabb& box = boxes[e.agent];
-      for (std::uint32_t q = p + 1; q < end; ++q) {
-        const CellEntry& f = table[q];
-        // The cell of the intersection's lower-left corner is the larger of the two
-        // lower-left cells, the floor being monotonic: the lowest column of one box and the
-        // lowest row of one.
-        const bool report = (e.ix == f.ix) & (e.iy == f.iy) & ((e.lowest | f.lowest) == 3) &
-                            overlap(box, boxes[f.agent]);
-        out[n] = {e.agent, f.agent};
-        n += report;
-      }
-    }
-  }
-  candidates.resize(n);
-
-  // Unhashed agents against all others; a pair of two unhashed agents once.
-  for (const std::uint32_t i : unhashed) {
-    for (std::uint32_t j = 0; j < aabbs.size(); ++j) {
-      const bool j_unhashed = std::binary_search(unhashed.begin(), unhashed.end(), j);
-      if (j == i || (j_unhashed && j < i) || !overlap(aabbs[i], aabbs[j])) continue;
-      candidates.emplace_back(i, j);
-    }
   }
 }
 
@@ -608,7 +502,7 @@ double ConflictDetector::Impl::time_to_collision(std::uint32_t i, std::uint32_t 
     const Motion& ma = motions[first_motion[i] + (turning[i] ? p : 0)];
     const Motion& mb = motions[first_motion[j] + (turning[j] ? p : 0)];
     const TimeInterval window =
-        overlap_times(ma, mb, kBoundSlack, slice_end[p] * dt, slice_end[p + 1] * dt);
+        overlap_times(ma, mb, kBoundSlack, slice_t[p], slice_t[p + 1]);
     k = first_overlap(i, j, window, slice_end[p], slice_end[p + 1]);
   }
   if (k <= 0) return k == 0 ? 0 : kInf;
@@ -679,7 +573,7 @@ std::vector<Episode> ConflictDetector::Impl::step(double t,
   last_t = t;
   ++step_count;
   prepare(snapshot, paths);
-  find_candidates();
+  broad.find(handles, aabbs, candidates);
   narrow_pairs = 0;
   filtered_pairs = 0;
   for (const auto& [x, y] : candidates) {
