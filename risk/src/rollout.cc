@@ -187,10 +187,6 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
           overlapping};
 }
 
-}  // namespace
-
-namespace {
-
 // Fills the per-sample vectors for setup.times[first, n) (those before `first` are there).
 void append_samples(RolloutSetup& setup, std::size_t first) {
   const Trajectory& initiator = setup.conflict->initiator;
