@@ -38,7 +38,7 @@ std::vector<double> LoggedProgress::s_at(const std::vector<double>& times) const
       out.push_back(s_at(t));
       continue;
     }
-    while (t_[i + 1] <= t) ++i;  // interval(t): t_[i] ≤ t < t_[i + 1]
+    i = interval_index_from(t_, t, i, [](double x) { return x; });  // interval(t)
     out.push_back(s_on(i, t));
   }
   return out;

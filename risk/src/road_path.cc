@@ -17,9 +17,7 @@ std::size_t segment_of(const RoadPath& path, double s) {
 // first segment from there whose end lies beyond s, or the last one (interval_index's value:
 // the last point at or before s, clamped to the segments).
 std::size_t segment_from(const RoadPath& path, double s, std::size_t from) {
-  const std::size_t last = path.arclength.size() - 2;
-  while (from < last && path.arclength[from + 1] <= s) ++from;
-  return from;
+  return interval_index_from(path.arclength, s, from, [](double a) { return a; });
 }
 
 // The point at arclength s on segment i (or on its extension).

@@ -1,5 +1,5 @@
 #pragma once
-// Which interval of a sampled axis holds a value: the one search shared by logged
+// Which interval of a sampled axis holds a value: the searches shared by logged
 // trajectories (trajectory.h) and logged responder motion (responder_motion.h) over time, and
 // road paths (road_path.h) over arclength.
 #include <algorithm>
@@ -19,6 +19,18 @@ std::size_t interval_index(const Samples& samples, double t, TimeOf time_of) {
   const auto it = std::upper_bound(std::begin(samples), std::end(samples), t,
                                    [&](double v, const auto& sample) { return v < time_of(sample); });
   return static_cast<std::size_t>(it - std::begin(samples)) - 1;
+}
+
+/// The same walked forward from interval `from`, for values that only grow (a walk along a
+/// road, a run of sample times): the first interval at or after `from` whose end lies beyond
+/// `t`, n − 2 at most — interval_index(samples, t, time_of) whenever that is at or after
+/// `from`. O(intervals walked).
+template <typename Samples, typename TimeOf>
+std::size_t interval_index_from(const Samples& samples, double t, std::size_t from,
+                                TimeOf time_of) {
+  const std::size_t n = std::size(samples);
+  while (from + 2 < n && time_of(samples[from + 1]) <= t) ++from;
+  return from;
 }
 
 }  // namespace fraccol::risk
