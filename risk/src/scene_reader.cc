@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -153,6 +154,9 @@ class PlainRowReader {
   explicit PlainRowReader(std::vector<SceneColumn> cell_column)
       : cell_column_(std::move(cell_column)), cell_end_(cell_column_.size()),
         previous_end_(cell_column_.size()) {
+    // A cell is a bit of a 64-bit mask here: a header names each known column at most once.
+    static_assert(kSceneColumns.size() < 64);
+    assert(cell_column_.size() <= kSceneColumns.size() && "one cell per known column");
     for (std::size_t c = 0; c < cell_column_.size(); ++c) {
       const SceneColumn column = cell_column_[c];
       if (column != kT && column != kX && column != kY && column != kHeading && column != kSpeed) {
