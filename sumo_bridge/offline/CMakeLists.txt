@@ -6,5 +6,5 @@ fraccol_add_room(offline
     src/score_command.cc
     src/calibrated_model.cc
     src/calibrate_command.cc
-  PUBLIC fraccol::risk
+  PUBLIC fraccol::risk Boost::boost Threads::Threads
   PRIVATE fraccol::common fraccol::corpus nlohmann_json::nlohmann_json spdlog::spdlog)

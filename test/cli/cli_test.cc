@@ -215,6 +215,47 @@ TEST_F(Cli, AnUnsignedSpeedWhileReversingIsBadInput) {
   EXPECT_EQ(score_scene_text(scene_with_follower(-5, "0", -5)).code, 0);
 }
 
+// Scenes are scored on several threads and written in file order: any --threads gives the
+// same bytes, rollouts included.
+TEST_F(Cli, ThreadsGiveTheSameResultsAndRollouts) {
+  const std::string common = "score --scenes " + kExamples + "scenes.csv --meta " + kExamples +
+                             "meta.csv";
+  std::vector<std::pair<std::string, std::string>> outputs;
+  for (const int threads : {1, 2, 3}) {
+    const fs::path out = dir_ / ("r" + std::to_string(threads) + ".csv");
+    const fs::path rollouts = dir_ / ("ro" + std::to_string(threads) + ".csv");
+    ASSERT_EQ(run(common + " --threads " + std::to_string(threads) + " --out " + out.string() +
+                  " --rollouts " + rollouts.string()).code, 0);
+    outputs.emplace_back(slurp(out), slurp(rollouts));
+  }
+  EXPECT_GT(outputs[0].second.size(), outputs[0].first.size());
+  EXPECT_EQ(outputs[1], outputs[0]);
+  EXPECT_EQ(outputs[2], outputs[0]);
+}
+
+// Of two bad scenes, the one earlier in the file is reported, however many threads score
+// them (the later one may be met first).
+TEST_F(Cli, TheFirstBadSceneInFileOrderIsReportedWhateverTheThreads) {
+  std::string text = slurp(kExamples + "scenes.csv");
+  for (const std::string id : {"bad1", "bad2"}) {
+    std::istringstream rows(scene_with_follower(-15, id == "bad1" ? "180" : "90", 15));
+    std::string row;
+    std::getline(rows, row);  // the header
+    while (std::getline(rows, row)) text += id + row.substr(1) + "\n";
+  }
+  const fs::path scenes = write("scenes.csv", text);
+  const std::size_t first_line = 6 * 162 + 2;  // the header, then six example scenes
+  for (const int threads : {1, 2}) {
+    const Result r = run("score --scenes " + scenes.string() + " --threads " +
+                         std::to_string(threads) + " --out " + (dir_ / "results.csv").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("scenes.csv:" + std::to_string(first_line) + ": field 'heading'"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("scene 'bad1'"), std::string::npos) << r.err;
+    expect_no_output_left("results.csv");
+  }
+}
+
 TEST_F(Cli, UnknownModelKeyExitsTwo) {
   const fs::path model = write("model.yaml",
                                "responders:\n  passenger:\n    default:\n"

@@ -1,8 +1,12 @@
 #include "fraccol/cli/help_text.h"
 
+#include <sched.h>
+
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "fraccol/risk/conflict.h"
 #include "fraccol/risk/message_text.h"
@@ -17,6 +21,20 @@ void add_kernel_option(CLI::App& cmd, std::string& kernel) {
                  "test at every sample); both give the same results")
       ->check(CLI::IsMember({"fast", "reference"}))
       ->capture_default_str();
+}
+
+void add_threads_option(CLI::App& cmd, int& threads) {
+  cmd.add_option("--threads", threads, "Scoring threads (outputs are the same for any number)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+}
+
+int all_cores() {
+  // The CPUs this process may run on (as `nproc` counts them: `taskset -c 0 fraccol score`
+  // scores on one thread), else the machine's.
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) return std::max(1, CPU_COUNT(&allowed));
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
 std::string conflict_types_text() { return risk::join_names(risk::conflict_type_names()); }

@@ -22,10 +22,7 @@ Subcommand add_run(CLI::App& app, CarryOutRun carry_out) {
   add_help_format(*cmd, "scenario", documented_format(sumo_bridge::default_scenario_yaml()));
   cmd->add_option("--end", run.end, "Simulation end [s] (default: the scenario's end, 120 if it gives none)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", run.threads,
-                  "Scoring threads (outputs are the same for any number)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  add_threads_option(*cmd, run.threads);
   cmd->add_flag("--no-detect", o->no_detect, "Step SUMO and read agents only (speed baseline)");
   cmd->add_option("--model", run.model, "Behaviour model YAML (default: embedded)");
   cmd->add_option("--sumo-arg", run.sumo_args,

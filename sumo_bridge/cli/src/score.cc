@@ -20,6 +20,8 @@ Subcommand add_score(CLI::App& app) {
   cmd->add_option("--meta", o->score.meta, "Meta CSV (roles, PoR, type, GT severity)");
   cmd->add_option("--model", o->score.model, "Behaviour model YAML (default: embedded)");
   add_kernel_option(*cmd, o->kernel);
+  o->score.threads = all_cores();
+  add_threads_option(*cmd, o->score.threads);
   cmd->add_option("--step", o->score.options.rollout.step, "Rollout sample step [s]")
       ->check(CLI::Range(1e-4, 1.0))
       ->capture_default_str();

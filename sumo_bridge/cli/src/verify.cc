@@ -23,6 +23,8 @@ Subcommand add_verify(CLI::App& app) {
       ->required();
   cmd->add_option("--model", verify.model, "Behaviour model YAML (default: embedded)");
   add_kernel_option(*cmd, o->kernel);
+  verify.threads = all_cores();
+  add_threads_option(*cmd, verify.threads);
   cmd->add_option("--resamples", verify.bootstrap.resamples, "Bootstrap resamples")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +19,7 @@
 #include "fraccol/common/atomic_file.h"
 #include "fraccol/corpus/results_csv.h"
 #include "fraccol/corpus/run_outputs.h"
+#include "fraccol/offline/in_order_pool.h"
 
 namespace fraccol::sumo_bridge {
 namespace {
@@ -101,6 +104,67 @@ risk::BehaviourModel load_model(const std::optional<std::filesystem::path>& file
               : risk::parse_behaviour_model(risk::default_model_yaml(), "<default model>");
 }
 
+namespace {
+
+// One scene as scored, with what its scoring noticed (logged in file order when delivered).
+struct ScoredScene {
+  risk::ConflictCase conflict;
+  risk::ConflictScore score;
+  const risk::SceneMeta* meta = nullptr;
+  std::size_t smoothed = 0;         ///< agents whose logs were smoothed
+  std::vector<std::string> debug;   ///< --verbose lines
+};
+
+// What a scene needs after it is read: the noise checks, the analysis (with its meta row)
+// and the score. Runs on a pool thread: touches nothing but its scene and const inputs.
+ScoredScene score_scene(risk::Scene&& scene, const risk::SceneMeta* m, const risk::BehaviourModel& model,
+                        const ScoreInputs& inputs, const std::string& scenes_file,
+                        const std::string& meta_file) {
+  ScoredScene out;
+  out.meta = m;
+  const bool debug = spdlog::should_log(spdlog::level::debug);
+  const std::size_t first_line = scene.first_line;
+  // A log with measurement noise is analysed and scored smoothed (README "Noisy logs");
+  // one whose heading is not its direction of travel is bad input.
+  for (risk::Trajectory& agent : scene.agents) {
+    if (const std::optional<double> off = risk::heading_disagreement(agent, kHeadingDisagreement)) {
+      throw InputError(scenes_file, first_line, "heading",
+                       fmt::format("scene '{}', agent '{}': its positions move at a median "
+                                   "{:.0f}° to the direction its heading and speed give; the "
+                                   "heading is the direction of travel in radians, "
+                                   "counter-clockwise from +x, and the speed is negative when "
+                                   "reversing (a heading in degrees or as a compass bearing, "
+                                   "or an unsigned speed, can give this)",
+                                   scene.id, agent.id, *off * 180 / std::numbers::pi));
+    }
+    if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
+      if (debug) {  // the estimate again, for --verbose only
+        const risk::NoiseEstimate noise = risk::estimate_noise(agent);
+        out.debug.push_back(fmt::format("scene {}: agent {} smoothed (noise: sideways {:.3g} m, "
+                                        "heading {:.3g} rad, speed {:.3g} m/s)", scene.id, agent.id,
+                                        noise.kinematic, noise.heading, noise.speed));
+      }
+      agent = std::move(*smooth);
+      ++out.smoothed;
+    }
+  }
+  const risk::ConflictAnalysis analysis =
+      risk::analyse_conflict(scene.agents[0], scene.agents[1], overrides_of(scene, m, meta_file),
+                             m ? m->context : risk::SceneContext{});
+  out.conflict = make_case(std::move(scene), analysis);
+  if (const std::string why = risk::por_outside_logs(out.conflict); !why.empty()) {
+    // Only a given PoR can be outside the logs (an inferred one never is) — or an
+    // initiator whose log starts after the PoR.
+    if (m && m->por) throw InputError(meta_file, m->line, "por", "scene '" + out.conflict.scene_id + "': " + why);
+    throw InputError(scenes_file, first_line, "t", "scene '" + out.conflict.scene_id + "': " + why);
+  }
+  out.score = risk::score_conflict(out.conflict, model, inputs.options, inputs.keep_rollouts);
+  if (debug) out.debug.push_back(fmt::format("scene {}: fc {:.4f}", out.conflict.scene_id, out.score.pmf.fc()));
+  return out;
+}
+
+}  // namespace
+
 void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
   const risk::BehaviourModel model = load_model(inputs.model);
   const std::string meta_file = inputs.meta ? inputs.meta->string() : std::string();
@@ -108,54 +172,33 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
       inputs.meta ? risk::read_meta(*inputs.meta) : std::map<std::string, risk::SceneMeta>{};
   std::size_t meta_used = 0, agents = 0, smoothed = 0;
   risk::SceneReader reader(inputs.scenes);
-  while (std::optional<risk::Scene> scene = reader.next()) {
-    const auto it = meta.find(scene->id);
-    const risk::SceneMeta* m = it == meta.end() ? nullptr : &it->second;
-    meta_used += m != nullptr;
-    if (inputs.require_gt) require_gt(*scene, m, meta_file);
-    const std::size_t first_line = scene->first_line;
-    // A log with measurement noise is analysed and scored smoothed (README "Noisy logs");
-    // one whose heading is not its direction of travel is bad input.
-    for (risk::Trajectory& agent : scene->agents) {
-      ++agents;
-      if (const std::optional<double> off =
-              risk::heading_disagreement(agent, kHeadingDisagreement)) {
-        throw InputError(reader.file_name(), first_line, "heading",
-                         fmt::format("scene '{}', agent '{}': its positions move at a median "
-                                     "{:.0f}° to the direction its heading and speed give; the "
-                                     "heading is the direction of travel in radians, "
-                                     "counter-clockwise from +x, and the speed is negative when "
-                                     "reversing (a heading in degrees or as a compass bearing, "
-                                     "or an unsigned speed, can give this)",
-                                     scene->id, agent.id, *off * 180 / std::numbers::pi));
-      }
-      if (std::optional<risk::Trajectory> smooth = risk::denoised_for_analysis(agent)) {
-        if (spdlog::should_log(spdlog::level::debug)) {  // the estimate again, for --verbose only
-          const risk::NoiseEstimate noise = risk::estimate_noise(agent);
-          spdlog::debug("scene {}: agent {} smoothed (noise: sideways {:.3g} m, heading {:.3g} "
-                        "rad, speed {:.3g} m/s)", scene->id, agent.id, noise.kinematic,
-                        noise.heading, noise.speed);
-        }
-        agent = std::move(*smooth);
-        ++smoothed;
-      }
-    }
-    const risk::ConflictAnalysis analysis =
-        risk::analyse_conflict(scene->agents[0], scene->agents[1], overrides_of(*scene, m, meta_file),
-                               m ? m->context : risk::SceneContext{});
-    const risk::ConflictCase conflict = make_case(std::move(*scene), analysis);
-    if (const std::string why = risk::por_outside_logs(conflict); !why.empty()) {
-      // Only a given PoR can be outside the logs (an inferred one never is) — or an
-      // initiator whose log starts after the PoR.
-      if (m && m->por) throw InputError(meta_file, m->line, "por", "scene '" + conflict.scene_id + "': " + why);
-      throw InputError(reader.file_name(), first_line, "t",
-                       "scene '" + conflict.scene_id + "': " + why);
-    }
-    const risk::ConflictScore score =
-        risk::score_conflict(conflict, model, inputs.options, inputs.keep_rollouts);
-    spdlog::debug("scene {}: fc {:.4f}", conflict.scene_id, score.pmf.fc());
-    visit(conflict, score, m);
+  const std::string& scenes_file = reader.file_name();
+  InOrderPool<ScoredScene> pool(inputs.threads, [&](ScoredScene&& s) {
+    for (const std::string& line : s.debug) spdlog::debug("{}", line);
+    agents += 2;
+    smoothed += s.smoothed;
+    visit(s.conflict, s.score, s.meta);
+  });
+  while (true) {
+    // Read and checked here, in file order; an error is reported after the scenes before it.
+    std::optional<std::pair<risk::Scene, const risk::SceneMeta*>> next = pool.in_order([&] {
+      std::optional<std::pair<risk::Scene, const risk::SceneMeta*>> read;
+      std::optional<risk::Scene> scene = reader.next();
+      if (!scene) return read;
+      const auto it = meta.find(scene->id);
+      const risk::SceneMeta* m = it == meta.end() ? nullptr : &it->second;
+      if (inputs.require_gt) require_gt(*scene, m, meta_file);
+      read.emplace(std::move(*scene), m);
+      return read;
+    });
+    if (!next) break;
+    meta_used += next->second != nullptr;
+    pool.submit([&, job = std::make_shared<std::pair<risk::Scene, const risk::SceneMeta*>>(
+                        std::move(*next))] {
+      return score_scene(std::move(job->first), job->second, model, inputs, scenes_file, meta_file);
+    });
   }
+  pool.finish();
   if (meta_used < meta.size()) {
     // Scene ids are unique (the reader rejects a repeated one), so some row went unused.
     for (const auto& [id, row] : meta) {

@@ -1,5 +1,5 @@
 #pragma once
-// What the subcommands' --help shares: the --kernel option, the names an option accepts,
+// What the subcommands' --help shares: the --kernel and --threads options, the names an option accepts,
 // `--help-format` (the scenario and sweep file formats, printed from the documentation the
 // binary embeds at build time: the comment block at the top of scenarios/default.yaml and
 // scenarios/sweeps/smoke.yaml, so that the text has one source) and the version.
@@ -15,6 +15,13 @@ std::string version_text();
 
 /// --kernel fast|reference (default fast) into `kernel`.
 void add_kernel_option(CLI::App& cmd, std::string& kernel);
+
+/// --threads N (1..256) into `threads`, whose value on entry is the default shown.
+void add_threads_option(CLI::App& cmd, int& threads);
+
+/// The CPUs this process may run on (at least 1): the --threads default of the commands that
+/// only score (score, verify).
+int all_cores();
 
 /// "rear_end_lead_stopped, …": the 32 conflict types, comma-separated.
 std::string conflict_types_text();

@@ -24,6 +24,9 @@ struct ScoreInputs {
   /// scene is scored.
   bool require_gt = false;
   bool keep_rollouts = false;  ///< fill ConflictScore::rollouts (every grid point's outcome)
+  /// Scenes scored at once (in_order_pool.h); the visitor still sees them in file order, so
+  /// outputs are the same for any number.
+  int threads = 1;
 };
 
 struct ScoreArgs : ScoreInputs {
@@ -37,14 +40,16 @@ struct ScoreArgs : ScoreInputs {
 /// The model file, or the embedded default model when nullopt; InputError on a bad file.
 risk::BehaviourModel load_model(const std::optional<std::filesystem::path>& file);
 
-/// Called once per scene, in file order: the conflict as scored, its score and its meta row
+/// Called once per scene, in file order, on the calling thread: the conflict as scored, its score and its meta row
 /// (nullptr when the meta file has none for it).
 using ScoredSceneVisitor = std::function<void(
     const risk::ConflictCase& conflict, const risk::ConflictScore& score, const risk::SceneMeta* meta)>;
 
 /// Reads the scenes one at a time, applies their meta rows (roles, PoR, type), scores each
-/// with the model and hands it to `visit`. Throws risk::InputError on bad input, including a
-/// meta row for a scene the scene file does not have (after the last scene).
+/// with the model (on `inputs.threads` threads) and hands it to `visit`. Throws
+/// risk::InputError on bad input — the first bad scene in file order, after the scenes before
+/// it were visited — including a meta row for a scene the scene file does not have (after the
+/// last scene).
 void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit);
 
 /// Scores every scene; writes `out` atomically. Throws risk::InputError on bad input (no
