@@ -107,6 +107,7 @@ if(FRACCOL_BUILD_TESTS)
   fraccol_add_room_test(sensitivity_cli_test cli/sensitivity_cli_test.cc ROOMS corpus offline)
   target_link_libraries(sensitivity_cli_test PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(sensitivity_cli_test fraccol)
+  target_include_directories(rigid_motion_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(rigid_motion_test fraccol)
   # Every #include and link line of risk/ and sumo_bridge/ against the README's architecture
   # table (what each room may use); the self-test shows a forbidden edge is reported.

@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -109,9 +111,7 @@ std::map<std::string, Row> read_results(const fs::path& file) {
 class RigidMotion : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "fraccol_rigid_motion";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = fraccol::test::fresh_test_dir("fraccol");  // its own: ctest runs the tests at once
   }
   void TearDown() override { fs::remove_all(dir_); }
 
