@@ -6,7 +6,8 @@
 # (`fraccol --help`), the one-point model, the 1,000-point model with the fast and with the
 # reference kernel, per conflict after start and the fast/reference ratio end to end; then
 # score_speed's per-stage split (parse, analysis, setup, kernel, severity, output) for both
-# kernels. BASELINE=path/to/an/older/fraccol times that binary too, alternating with this one
+# kernels; then the fast command's wall time on every core (the default --threads) against
+# one thread. BASELINE=path/to/an/older/fraccol times that binary too, alternating with this one
 # in the same rounds, and checks that both write the same results.
 # Usage: scripts/speed_score.sh [BUILD_DIR]   (FRACCOL=path overrides the binary)
 set -euo pipefail
@@ -21,7 +22,8 @@ python3 "$root/scripts/make_speed_scenes.py" "$work"
 scenes=$work/scenes.csv
 # CPU seconds (user + system) of one command on core 0: on a shared, loaded machine the
 # wall time mostly measures the other users. From getrusage of the finished child, to the
-# microsecond (/usr/bin/time prints hundredths, too coarse for a 0.14 s command).
+# microsecond (/usr/bin/time prints hundredths, too coarse for a 0.14 s command). On one core
+# the default --threads is 1.
 seconds() {
   python3 -c 'import resource, subprocess, sys
 cpu = lambda r: r.ru_utime + r.ru_stime
@@ -70,6 +72,32 @@ for label, (s, f, r) in ratios + [("this build", (start, fast, ref))]:
     print(f"  fast/reference end to end, {label}: {r / f:.1f}x whole command, "
           f"{(r - s) / (f - s):.1f}x after start")
 json.dump({"start": start, "fast": fast, "reference": ref}, open(sys.argv[1], "w"))
+PY
+# What a user waits for: wall time of this build's fast command on every core (the default
+# --threads: every CPU the process may use) against --threads 1, alternating, same results.
+wall() {
+  python3 -c 'import subprocess, sys, time
+t = time.perf_counter()
+subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)
+print(f"{time.perf_counter() - t:.6f}")' "$@"
+}
+cores=$(nproc)
+for ((r = 0; r < reps; ++r)); do
+  times[wstart]+="$(wall "$fraccol" --help) "
+  times[wone]+="$(wall "$fraccol" score --scenes "$scenes" --model "$work/model.yaml" --threads 1 --out "$work/w1.csv") "
+  times[wevery]+="$(wall "$fraccol" score --scenes "$scenes" --model "$work/model.yaml" --out "$work/wn.csv") "
+done
+cmp -s "$work/w1.csv" "$work/rf.csv" && cmp -s "$work/wn.csv" "$work/rf.csv" ||
+  { echo "results differ with --threads" >&2; exit 1; }
+python3 - "$cores" "${times[wstart]}" "${times[wone]}" "${times[wevery]}" <<'PY'
+import statistics, sys
+cores = int(sys.argv[1])
+start, one, every = (statistics.median(map(float, a.split())) for a in sys.argv[2:])
+print(f"wall time, 1,000-point model, fast, median of {len(sys.argv[2].split())}:")
+print(f"  fraccol --help (process start)   {start:7.3f} s")
+for name, t in ((f"--threads 1", one), (f"--threads {cores} (the default)", every)):
+    print(f"  {name:32s} {t:7.3f} s   ms per conflict after start: {1e3 * (t - start) / 200:7.3f}")
+print(f"  {cores} threads against 1: {(one - start) / (every - start):.2f}x after start")
 PY
 if [ -x "$build/test/score_speed" ]; then
   FRACCOL_SPEED_SCENES=$scenes FRACCOL_SPEED_MODEL=$work/model.yaml taskset -c 0 \
