@@ -7,6 +7,7 @@ function(fraccol_add_test name)
   target_compile_definitions(${name} PRIVATE
     FRACCOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FRACCOL_BINARY="$<TARGET_FILE:fraccol>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 endfunction()
@@ -18,7 +19,6 @@ function(fraccol_add_room_test name)
   foreach(room IN LISTS arg_ROOMS)
     target_link_libraries(${name} PRIVATE fraccol::${room})
   endforeach()
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
 if(FRACCOL_BUILD_TESTS)
@@ -101,13 +101,11 @@ if(FRACCOL_BUILD_TESTS)
   add_dependencies(cli_test fraccol)
   fraccol_add_test(calibrate_test cli/calibrate_test.cc risk/scene_builders.cc)
   target_link_libraries(calibrate_test PRIVATE nlohmann_json::nlohmann_json)
-  target_include_directories(calibrate_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(calibrate_test fraccol)
   fraccol_add_test(rigid_motion_test cli/rigid_motion_test.cc)
   fraccol_add_room_test(sensitivity_cli_test cli/sensitivity_cli_test.cc ROOMS corpus offline)
   target_link_libraries(sensitivity_cli_test PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(sensitivity_cli_test fraccol)
-  target_include_directories(rigid_motion_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(rigid_motion_test fraccol)
   # Every #include and link line of risk/ and sumo_bridge/ against the README's architecture
   # table (what each room may use); the self-test shows a forbidden edge is reported.

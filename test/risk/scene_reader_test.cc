@@ -16,6 +16,8 @@
 
 #include "fraccol/risk/error.h"
 
+#include "test_dir.h"
+
 namespace fraccol::risk {
 namespace {
 
@@ -31,7 +33,7 @@ fs::path write_file(const std::string& name, const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir = fs::temp_directory_path() / (std::string("fraccol_scene_reader_") +
                                                     info->test_suite_name() + "_" + info->name());
-  fs::create_directories(dir);
+  if (fs::create_directories(dir)) fraccol::test::remove_when_passed(dir);
   const fs::path path = dir / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;

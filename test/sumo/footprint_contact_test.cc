@@ -23,6 +23,8 @@
 #include "fraccol/sumo/sumo_boundary.h"
 #include "fraccol/sumo/sumo_session.h"
 
+#include "test_dir.h"
+
 namespace fraccol::sumo_bridge {
 namespace {
 
@@ -80,7 +82,7 @@ TEST(EpisodeFootprints, AJunctionContactStandsOnlyWhereAStepShowsIt) {
 fs::path scratch() {
   const fs::path dir =
       fs::temp_directory_path() / ("fraccol_footprint_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  if (fs::create_directories(dir)) fraccol::test::remove_when_passed(dir);
   return dir;
 }
 

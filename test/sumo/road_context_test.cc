@@ -19,6 +19,8 @@
 #include "fraccol/sumo/sumo_agents.h"
 #include "fraccol/sumo/sumo_session.h"
 
+#include "test_dir.h"
+
 namespace fraccol::sumo_bridge {
 namespace {
 
@@ -125,7 +127,7 @@ const fs::path kNetworks = fs::path(FRACCOL_SOURCE_DIR) / "networks";
 
 fs::path scratch() {
   const fs::path dir = fs::temp_directory_path() / ("fraccol_road_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  if (fs::create_directories(dir)) fraccol::test::remove_when_passed(dir);
   return dir;
 }
 
