@@ -27,20 +27,15 @@ Vec2 canonical_axis(const Vec2& axis) {
 
 double dot(const Vec2& p, const Vec2& q) { return p.x() * q.x() + p.y() * q.y(); }
 
-// The separating-axis test's face normals (a's two, then b's two, as they are: not yet
-// canonical) and the half extent of each box's projection onto each.
+// face_axes (geometry.h): the separating-axis test's face normals and the half extent of
+// each box's projection onto each.
 // A box's half extent along a unit axis n is ½L·|u·n| + ½W·|v·n| (v = ẑ × u). The absolute
 // values need no canonical orientation, and of the sixteen products only four differ, each
 // computed once, bit for bit as the projection would: along its own axes a box's cross term
 // is exactly 0 (so its extent is ½L·(u·u) or ½W·(u·u)), and between the boxes
 // |u_a·u_b| = |v_a·v_b| and |u_a·v_b| = |v_a·u_b| exactly (IEEE products commute, and a
 // difference rounds to the negation of the reversed difference).
-struct FaceAxes {
-  std::array<Vec2, 4> axis;
-  std::array<double, 4> half_a, half_b;
-};
-
-FaceAxes face_axes(const OrientedBox& a, const Vec2& ua, const OrientedBox& b, const Vec2& ub) {
+FaceAxes axes_of(const OrientedBox& a, const Vec2& ua, const OrientedBox& b, const Vec2& ub) {
   const Vec2 va(-ua.y(), ua.x()), vb(-ub.y(), ub.x());
   const double la = 0.5 * a.length, wa = 0.5 * a.width;
   const double lb = 0.5 * b.length, wb = 0.5 * b.width;
@@ -63,13 +58,12 @@ Push push(const Vec2& axis, const Vec2& ca, double ha, const Vec2& cb, double hb
 }
 
 // The four face normals of the two boxes with the projection overlap on each.
-std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua,
-                                            const OrientedBox& b, const Vec2& ub) {
-  const FaceAxes f = face_axes(a, ua, b, ub);
+std::array<AxisPenetration, 4> penetrations(const FramedBox& a, const FramedBox& b) {
+  const FaceAxes f = axes_of(a.box, a.u, b.box, b.u);
   std::array<AxisPenetration, 4> out;
   for (std::size_t i = 0; i < 4; ++i) {
     const Vec2 axis = canonical_axis(f.axis[i]);
-    const Push p = push(axis, a.center, f.half_a[i], b.center, f.half_b[i]);
+    const Push p = push(axis, a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
     out[i] = p.forward <= p.backward ? AxisPenetration{axis, axis, p.forward}
                                      : AxisPenetration{axis, -axis, p.backward};
   }
@@ -78,12 +72,10 @@ std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua
 
 // The least of the four penetrations' depths, without their normals: reversing an axis
 // exactly swaps its two pushes, so the axes need no canonical orientation here.
-double least_penetration_depth(const OrientedBox& a, const Vec2& ua, const OrientedBox& b,
-                               const Vec2& ub) {
-  const FaceAxes f = face_axes(a, ua, b, ub);
+double least_penetration_depth(const FaceAxes& f, const Vec2& ca, const Vec2& cb) {
   double least = 0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const Push p = push(f.axis[i], a.center, f.half_a[i], b.center, f.half_b[i]);
+    const Push p = push(f.axis[i], ca, f.half_a[i], cb, f.half_b[i]);
     const double depth = p.forward <= p.backward ? p.forward : p.backward;
     least = i == 0 ? depth : std::min(least, depth);
   }
@@ -229,15 +221,22 @@ std::optional<Contact> box_contact(const OrientedBox& a, const OrientedBox& b) {
 
 // Every depth above the tolerance is the least one above it.
 bool boxes_overlap(const FramedBox& a, const FramedBox& b) {
-  return least_penetration_depth(a.box, a.u, b.box, b.u) > kTouchTolerance;
+  return least_penetration_depth(axes_of(a.box, a.u, b.box, b.u), a.box.center, b.box.center) >
+         kTouchTolerance;
 }
 
 double box_separation(const FramedBox& a, const FramedBox& b) {
-  return -least_penetration_depth(a.box, a.u, b.box, b.u);
+  return -least_penetration_depth(axes_of(a.box, a.u, b.box, b.u), a.box.center, b.box.center);
+}
+
+FaceAxes face_axes(const FramedBox& a, const FramedBox& b) { return axes_of(a.box, a.u, b.box, b.u); }
+
+double box_separation(const FaceAxes& axes, const Vec2& ca, const Vec2& cb) {
+  return -least_penetration_depth(axes, ca, cb);
 }
 
 std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b) {
-  const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
+  const std::array<AxisPenetration, 4> pens = penetrations(a, b);
   if (!all_overlap(pens)) return std::nullopt;
   const AxisPenetration& least = least_penetration(pens);
   std::array<Polygon, 2> buffers;
@@ -259,7 +258,7 @@ Overlap box_overlap(const FramedBox& a, const FramedBox& b) {
 // both orientations pick the same normal and depth; only a tie, which needs a depth ≥ 0, could
 // pick the opposite normal.
 std::array<FacePenetration, 4> face_separations(const FramedBox& a, const FramedBox& b) {
-  const FaceAxes f = face_axes(a.box, a.u, b.box, b.u);
+  const FaceAxes f = axes_of(a.box, a.u, b.box, b.u);
   std::array<FacePenetration, 4> out;
   for (std::size_t i = 0; i < 4; ++i) {
     const Push p = push(f.axis[i], a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
@@ -270,7 +269,7 @@ std::array<FacePenetration, 4> face_separations(const FramedBox& a, const Framed
 }
 
 std::array<FacePenetration, 4> face_penetrations(const FramedBox& a, const FramedBox& b) {
-  const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
+  const std::array<AxisPenetration, 4> pens = penetrations(a, b);
   std::array<FacePenetration, 4> out;
   for (std::size_t i = 0; i < pens.size(); ++i) out[i] = {pens[i].normal, pens[i].depth};
   return out;

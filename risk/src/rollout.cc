@@ -82,14 +82,23 @@ class SampleInterval {
 
   double t0() const { return t0_; }
   double t1() const { return t0_ + dt_; }
-  FramedBox initiator(double t) const {
+  // The initiator's centre and heading at t; `same`: the heading is the first sample's, bit
+  // for bit (an initiator that does not turn over the interval), whose heading vector it keeps.
+  struct Pose {
+    Vec2 center;
+    double heading;
+    bool same;
+  };
+  Pose pose(double t) const {
     const double u = (t - t0_) / dt_;
     const double heading = a_.heading + u * turn_;
-    // An initiator that does not turn over the interval keeps the heading vector of its sample.
-    const bool same = std::bit_cast<std::uint64_t>(heading) == std::bit_cast<std::uint64_t>(a_.heading);
-    return {{a_.center + u * (b_.center - a_.center), heading, a_.length, a_.width},
-            same ? ua_ : direction(heading)};
+    return {a_.center + u * (b_.center - a_.center), heading,
+            std::bit_cast<std::uint64_t>(heading) == std::bit_cast<std::uint64_t>(a_.heading)};
   }
+  FramedBox initiator(const Pose& p) const {
+    return {{p.center, p.heading, a_.length, a_.width}, p.same ? ua_ : direction(p.heading)};
+  }
+  FramedBox initiator(double t) const { return initiator(pose(t)); }
   double s_logged(double t) const { return s0_ + (t - t0_) / dt_ * ds_; }
   double initiator_speed(double t) const { return v0_ + (t - t0_) / dt_ * dv_; }
   double initiator_yaw_rate() const { return turn_ / dt_; }
@@ -101,11 +110,13 @@ class SampleInterval {
   double turn_, t0_, dt_, s0_, ds_, v0_, dv_;
 };
 
+// The responder's centre at arclength s on segment j (the one that contains s).
+Vec2 center_on(const PathSegment& seg, double s) { return seg.start + (s - seg.s0) * seg.direction; }
+
 // The responder's box on segment j (the one that contains s).
 FramedBox frame_on(const RolloutSetup& setup, double s, std::size_t j) {
-  const PathSegment& seg = setup.path.segments()[j];
   const Trajectory& r = setup.conflict->responder;
-  return {{seg.start + (s - seg.s0) * seg.direction, setup.path.heading(j), r.length, r.width},
+  return {{center_on(setup.path.segments()[j], s), setup.path.heading(j), r.length, r.width},
           setup.path.axis(j)};
 }
 
@@ -115,14 +126,41 @@ std::size_t segment_near(const Path& path, double s, std::size_t& j) {
   return j = path.segment_index(s, j);
 }
 
-// Signed box separation shifted so that overlap (boxes_overlap) is exactly g < 0; `segment`
-// as for segment_near.
-double overlap_margin(const RolloutSetup& setup, const SampleInterval& interval,
-                      const ResponderMotion& motion, double t, std::size_t& segment) {
-  const double s = motion_s(motion, t, interval.s_logged(t));
-  const FramedBox b = frame_on(setup, s, segment_near(setup.path, s, segment));
-  return box_separation(interval.initiator(t), b) + kTouchTolerance;
-}
+// The signed box separation within one sample interval, shifted so that overlap
+// (boxes_overlap) is exactly g < 0. The face axes depend only on the two headings, so they
+// are computed once per responder segment while the initiator keeps its heading.
+class OverlapMargin {
+ public:
+  OverlapMargin(const RolloutSetup& setup, const SampleInterval& interval,
+                const ResponderMotion& motion)
+      : setup_(setup), interval_(interval), motion_(motion) {}
+
+  double operator()(double t) {
+    const double s = motion_s(motion_, t, interval_.s_logged(t));
+    const std::size_t j = segment_near(setup_.path, s, segment_);
+    const SampleInterval::Pose p = interval_.pose(t);
+    const Vec2 center = center_on(setup_.path.segments()[j], s);
+    if (!p.same) {
+      const FaceAxes turned = face_axes(interval_.initiator(p), frame_on(setup_, s, j));
+      return box_separation(turned, p.center, center) + kTouchTolerance;
+    }
+    if (axes_segment_ != j) {
+      axes_ = face_axes(interval_.initiator(p), frame_on(setup_, s, j));
+      axes_segment_ = j;
+    }
+    return box_separation(axes_, p.center, center) + kTouchTolerance;
+  }
+  /// The responder segment of the last evaluation (none before the first), for segment_near.
+  std::size_t segment() const { return segment_; }
+
+ private:
+  const RolloutSetup& setup_;
+  const SampleInterval& interval_;
+  const ResponderMotion& motion_;
+  std::size_t segment_ = setup_.path.segments().size();       // none yet
+  std::size_t axes_segment_ = setup_.path.segments().size();  // axes_ not yet computed
+  FaceAxes axes_;
+};
 
 // The instant of first contact and the initiator's box and logged arclength there, as the
 // refinement saw them (so that the contact configuration is the overlapping one).
@@ -154,17 +192,17 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
   }
   constexpr double kPenetrationTolerance = 1e-4;  // [m]
   const SampleInterval interval(setup, k);
+  OverlapMargin margin(setup, interval, motion);
   double lo = interval.t0(), hi = interval.t1();
-  std::size_t segment = setup.path.segments().size();  // none yet
-  double g_lo = overlap_margin(setup, interval, motion, lo, segment);
-  double g_hi = overlap_margin(setup, interval, motion, hi, segment);
+  double g_lo = margin(lo);
+  double g_hi = margin(hi);
   // g_hi's sign as evaluated (the Illinois halving could round a tiny one to zero).
   bool overlapping = g_hi < 0;
   int side = 0;
   while (hi - lo > setup.tolerance && g_hi < -kPenetrationTolerance) {
     double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-    const double g = overlap_margin(setup, interval, motion, t, segment);
+    const double g = margin(t);
     if (g < 0) {
       hi = t;
       g_hi = g;
@@ -183,7 +221,7 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
           interval.initiator_speed(hi),
           interval.initiator_yaw_rate(),
           interval.s_logged(hi),
-          segment,
+          margin.segment(),
           overlapping};
 }
 

@@ -400,6 +400,9 @@ TEST(SeparatingAxes, EqualThePlainProjectionsAndClipBitForBit) {
       least = std::min(least, plain[j].depth);
     }
     ASSERT_EQ(std::bit_cast<std::uint64_t>(box_separation(a, b)), std::bit_cast<std::uint64_t>(-least)) << i;
+    // The axes of the frames with the centres apart (what the contact refinement reuses).
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(box_separation(face_axes(a, b), a.box.center, b.box.center)),
+              std::bit_cast<std::uint64_t>(-least)) << i;
     ASSERT_EQ(boxes_overlap(a, b), least > kTouchTolerance) << i;
     const std::vector<Vec2> poly = plain_clip(a, b);
     const Overlap o = box_overlap(a, b);

@@ -78,6 +78,19 @@ bool boxes_overlap(const FramedBox& a, const FramedBox& b);
 double box_separation(const FramedBox& a, const FramedBox& b);
 std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b);
 
+/// What the separating-axis test of two boxes takes from their headings and sizes alone: the
+/// four face axes (a's u and v, then b's, as they are, not oriented canonically) and each
+/// box's half extent along each. Poses that differ only in their centres share it (a contact
+/// refinement while the initiator keeps its heading and the responder its path segment).
+struct FaceAxes {
+  std::array<Vec2, 4> axis;
+  std::array<double, 4> half_a, half_b;
+};
+FaceAxes face_axes(const FramedBox& a, const FramedBox& b);
+/// box_separation(a, b), bit for bit, of boxes with the axes `axes` = face_axes(a, b) and the
+/// centres ca and cb.
+double box_separation(const FaceAxes& axes, const Vec2& ca, const Vec2& cb);
+
 /// Area and area centroid of the intersection of two boxes; area 0 (and the centroid
 /// meaningless) when they do not overlap. Continuous in the poses.
 struct Overlap {
