@@ -96,39 +96,44 @@ const AxisPenetration& least_penetration(const std::array<AxisPenetration, 4>& p
 }
 
 // A convex polygon of at most 8 vertices: the intersection of two quadrilaterals, kept on
-// the stack because box_contact runs once per colliding rollout.
+// the stack because box_contact runs once per colliding rollout. v[n] repeats v[0] (close()),
+// so that the edge from each vertex to the next needs no wrap.
 struct Polygon {
-  std::array<Vec2, 8> v;
+  static constexpr std::size_t kMaxVertices = 8;
+  std::array<Vec2, kMaxVertices + 1> v;
   std::size_t n = 0;
+  void close() { v[n] = v[0]; }
 };
 
-// Sutherland–Hodgman: clips `subject` by the half-plane left of the directed edge p→q.
-// Each vertex's side is computed once (the two edges at a vertex share it); a subject
-// wholly inside or wholly outside is not copied (`out` is then left as it was).
+// Sutherland–Hodgman: clips `subject` (closed) by the half-plane left of the directed edge
+// p→q. Each vertex's side is computed once (the two edges at a vertex share it), and which
+// vertices are kept and which edges cross the line are bits of two masks; a subject wholly
+// inside or wholly outside is not copied (`out` is then left as it was).
 enum class Clip { kInside, kOutside, kClipped };
 Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
   const Vec2 edge = q - p;
-  std::array<double, 8> side;
-  bool all_in = true, any_in = false;
-  for (std::size_t i = 0; i < subject.n; ++i) {
+  const std::size_t m = subject.n;
+  std::array<double, Polygon::kMaxVertices + 1> side;
+  unsigned kept = 0;  // bit i: vertex i on the kept side (side ≥ 0)
+  for (std::size_t i = 0; i < m; ++i) {
     side[i] = cross(edge, subject.v[i] - p);
-    all_in = all_in && side[i] >= 0;
-    any_in = any_in || side[i] >= 0;
+    kept |= static_cast<unsigned>(side[i] >= 0) << i;
   }
-  if (all_in) return Clip::kInside;
-  if (!any_in) return Clip::kOutside;
+  if (kept == (1u << m) - 1) return Clip::kInside;
+  if (kept == 0) return Clip::kOutside;
+  side[m] = side[0];
+  // Bit i: vertex i and the next one lie on different sides.
+  const unsigned crossing = kept ^ ((kept >> 1) | ((kept & 1u) << (m - 1)));
   std::size_t n = 0;
-  for (std::size_t i = 0; i < subject.n; ++i) {
-    const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
+  for (std::size_t i = 0; i < m; ++i) {
     const Vec2& cur = subject.v[i];
-    const double sc = side[i];
-    const double sn = side[j];
-    if (sc >= 0 && n < out.v.size()) out.v[n++] = cur;
-    if ((sc >= 0) != (sn >= 0) && n < out.v.size()) {
-      out.v[n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
+    if ((kept >> i & 1u) && n < Polygon::kMaxVertices) out.v[n++] = cur;
+    if ((crossing >> i & 1u) && n < Polygon::kMaxVertices) {
+      out.v[n++] = cur + (side[i] / (side[i] - side[i + 1])) * (subject.v[i + 1] - cur);
     }
   }
   out.n = n;
+  out.close();
   return Clip::kClipped;
 }
 
@@ -139,6 +144,7 @@ const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
   std::size_t now = 0;
   buffers[0].n = 0;
   for (const Vec2& c : corners(a)) buffers[0].v[buffers[0].n++] = c;
+  buffers[0].close();
   const std::array<Vec2, 4> cb = corners(b);
   for (std::size_t i = 0; i < cb.size(); ++i) {
     switch (clip_left_of(buffers[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1],
@@ -156,7 +162,7 @@ const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
   return buffers[now];
 }
 
-// Area and area centroid of a simple polygon (shoelace); the vertex mean and area 0 when the
+// Area and area centroid of a simple closed polygon (shoelace); the vertex mean and area 0 when the
 // area vanishes.
 Overlap area_centroid(const Polygon& poly) {
   const Vec2 origin = poly.v[0];  // shifting to a vertex keeps the sums well conditioned
@@ -165,7 +171,7 @@ Overlap area_centroid(const Polygon& poly) {
   // The first term, from the origin itself, is an exact zero: the sums start at the second.
   for (std::size_t i = 1; i < poly.n; ++i) {
     const Vec2 p = poly.v[i] - origin;
-    const Vec2 q = poly.v[i + 1 == poly.n ? 0 : i + 1] - origin;
+    const Vec2 q = poly.v[i + 1] - origin;
     const double w = cross(p, q);
     twice_area += w;
     weighted += w * (p + q);
