@@ -150,14 +150,14 @@ class OverlapMargin {
     }
     return box_separation(axes_, p.center, center) + kTouchTolerance;
   }
-  /// The responder segment of the last evaluation (none before the first), for segment_near.
+  /// The responder segment of the last evaluation, for segment_near.
   std::size_t segment() const { return segment_; }
 
  private:
   const RolloutSetup& setup_;
   const SampleInterval& interval_;
   const ResponderMotion& motion_;
-  std::size_t segment_ = setup_.path.segments().size();       // none yet
+  std::size_t segment_ = setup_.contact_segment;  // a hint for the first search
   std::size_t axes_segment_ = setup_.path.segments().size();  // axes_ not yet computed
   FaceAxes axes_;
 };
@@ -216,6 +216,7 @@ ContactInstant first_contact(const RolloutSetup& setup, const ResponderMotion& m
       side = 1;
     }
   }
+  setup.contact_segment = margin.segment();
   return {hi,
           interval.initiator(hi),
           interval.initiator_speed(hi),

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -281,6 +282,53 @@ TEST(RolloutKernel, AResponderOnACurveYawsAtContact) {
   // Path steps are 1 m chords turning by 0.05 rad: κ = 0.05 / (40·sin 0.025) m⁻¹.
   EXPECT_NEAR(out.responder_yaw_rate, 10.0 * 0.05 / (40.0 * std::sin(0.025)), 1e-9);
   EXPECT_NEAR(out.responder_yaw_rate, 0.5, 1e-3);
+}
+
+// resolve_outcome keeps the segment of its last contact in the setup as a hint for the next
+// refinement's search: the outcomes must not depend on it, so every rollout resolved in a
+// shared setup, forwards and then backwards, or in a fresh one with its hint at the path's
+// end, equals the same rollout in a fresh setup, bit for bit. Responder logs rounded as in
+// the test above give paths of many segments.
+TEST(RolloutKernel, AnOutcomeDoesNotDependOnTheRolloutsResolvedBefore) {
+  std::mt19937_64 rng(1414);
+  const SeverityConfig severity;
+  int collisions = 0;
+  std::size_t segments = 0;
+  for (int scene = 0; scene < 60; ++scene) {
+    ConflictCase c = test::random_scene(rng);
+    for (AgentState& r : c.responder.samples) {
+      r.x = std::round(r.x * 1e9) / 1e9;
+      r.y = std::round(r.y * 1e9) / 1e9;
+    }
+    const RolloutSetup shared = make_rollout_setup(c, RolloutOptions{});
+    segments += shared.path.segments().size();
+    const std::vector<ResponderMotion> motions = motion_grid(shared, c.por);
+    const std::vector<int> hits = first_hits_fast(shared, motions);
+    std::vector<RolloutOutcome> forwards(motions.size());
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      forwards[m] = resolve_outcome(shared, motions[m], hits[m], severity);
+    }
+    for (std::size_t m = motions.size(); m-- > 0;) {
+      const RolloutOutcome backwards = resolve_outcome(shared, motions[m], hits[m], severity);
+      const RolloutSetup fresh = make_rollout_setup(c, RolloutOptions{});
+      const RolloutOutcome alone = resolve_outcome(fresh, motions[m], hits[m], severity);
+      fresh.contact_segment = fresh.path.segments().size() - 1;  // as far as a hint can be
+      const RolloutOutcome far = resolve_outcome(fresh, motions[m], hits[m], severity);
+      for (const RolloutOutcome* o : {&std::as_const(forwards[m]), &backwards, &far}) {
+        ASSERT_EQ(o->collision, alone.collision) << scene << ' ' << m;
+        ASSERT_EQ(o->level, alone.level) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->t_contact, alone.t_contact)) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->delta_v[0], alone.delta_v[0])) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->delta_v[1], alone.delta_v[1])) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->contact_speed, alone.contact_speed)) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->responder_yaw_rate, alone.responder_yaw_rate)) << scene << ' ' << m;
+        ASSERT_TRUE(same_bits(o->injury_risk, alone.injury_risk)) << scene << ' ' << m;
+      }
+      collisions += alone.collision;
+    }
+  }
+  EXPECT_GT(collisions, 200);
+  EXPECT_GT(segments, 60 * 20);
 }
 
 }  // namespace

@@ -38,6 +38,11 @@ struct RolloutSetup {
   BodyProperties responder_body;
   double tolerance;
   std::vector<Vec2> initiator_axes;  ///< direction(initiator_boxes[k].heading)
+  /// The responder's path segment at the last contact resolve_outcome refined, where the next
+  /// refinement's segment search starts (the contacts of one conflict's rollouts lie close
+  /// together on the path; any index gives the same segments). A hint kept across calls: it
+  /// makes the setup, like its path, a one-thread object.
+  mutable std::size_t contact_segment = 0;
 };
 
 /// Builds the setup; throws std::invalid_argument when por_outside_logs(conflict) objects.
