@@ -99,6 +99,7 @@ class SampleInterval {
     return {{p.center, p.heading, a_.length, a_.width}, p.same ? ua_ : direction(p.heading)};
   }
   FramedBox initiator(double t) const { return initiator(pose(t)); }
+  const Vec2& initiator_axis() const { return ua_; }  ///< at the first sample
   double s_logged(double t) const { return s0_ + (t - t0_) / dt_ * ds_; }
   double initiator_speed(double t) const { return v0_ + (t - t0_) / dt_ * dv_; }
   double initiator_yaw_rate() const { return turn_ / dt_; }
@@ -109,6 +110,11 @@ class SampleInterval {
   const Vec2& ua_;
   double turn_, t0_, dt_, s0_, ds_, v0_, dv_;
 };
+
+bool same_bits(const Vec2& a, const Vec2& b) {
+  return std::bit_cast<std::uint64_t>(a.x()) == std::bit_cast<std::uint64_t>(b.x()) &&
+         std::bit_cast<std::uint64_t>(a.y()) == std::bit_cast<std::uint64_t>(b.y());
+}
 
 // The responder's centre at arclength s on segment j (the one that contains s).
 Vec2 center_on(const PathSegment& seg, double s) { return seg.start + (s - seg.s0) * seg.direction; }
@@ -127,8 +133,10 @@ std::size_t segment_near(const Path& path, double s, std::size_t& j) {
 }
 
 // The signed box separation within one sample interval, shifted so that overlap
-// (boxes_overlap) is exactly g < 0. The face axes depend only on the two headings, so they
-// are computed once per responder segment while the initiator keeps its heading.
+// (boxes_overlap) is exactly g < 0. The face axes depend only on the two heading vectors, so
+// while the initiator keeps its sample's, they are computed once per responder segment and
+// initiator heading vector and kept in the setup (RolloutSetup::segment_axes) for the
+// refinements of the conflict's other rollouts.
 class OverlapMargin {
  public:
   OverlapMargin(const RolloutSetup& setup, const SampleInterval& interval,
@@ -144,11 +152,14 @@ class OverlapMargin {
       const FaceAxes turned = face_axes(interval_.initiator(p), frame_on(setup_, s, j));
       return box_separation(turned, p.center, center) + kTouchTolerance;
     }
-    if (axes_segment_ != j) {
-      axes_ = face_axes(interval_.initiator(p), frame_on(setup_, s, j));
-      axes_segment_ = j;
+    // An initiator that keeps its heading over the interval keeps its sample's heading vector.
+    if (setup_.segment_axes.empty()) setup_.segment_axes.resize(setup_.path.segments().size());
+    RolloutSetup::SegmentAxes& kept = setup_.segment_axes[j];
+    const Vec2& ua = interval_.initiator_axis();
+    if (!kept.known || !same_bits(kept.initiator_axis, ua)) {
+      kept = {true, ua, face_axes(interval_.initiator(p), frame_on(setup_, s, j))};
     }
-    return box_separation(axes_, p.center, center) + kTouchTolerance;
+    return box_separation(kept.axes, p.center, center) + kTouchTolerance;
   }
   /// The responder segment of the last evaluation, for segment_near.
   std::size_t segment() const { return segment_; }
@@ -158,8 +169,6 @@ class OverlapMargin {
   const SampleInterval& interval_;
   const ResponderMotion& motion_;
   std::size_t segment_ = setup_.contact_segment;  // a hint for the first search
-  std::size_t axes_segment_ = setup_.path.segments().size();  // axes_ not yet computed
-  FaceAxes axes_;
 };
 
 // The instant of first contact and the initiator's box and logged arclength there, as the

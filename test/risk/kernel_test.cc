@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -284,14 +285,47 @@ TEST(RolloutKernel, AResponderOnACurveYawsAtContact) {
   EXPECT_NEAR(out.responder_yaw_rate, 0.5, 1e-3);
 }
 
-// resolve_outcome keeps the segment of its last contact in the setup as a hint for the next
-// refinement's search: the outcomes must not depend on it, so every rollout resolved in a
-// shared setup, forwards and then backwards, or in a fresh one with its hint at the path's
-// end, equals the same rollout in a fresh setup, bit for bit. Responder logs rounded as in
-// the test above give paths of many segments.
+// resolve_outcome keeps in the setup the segment of its last contact, as a hint for the next
+// refinement's search, and the face axes per responder segment and initiator heading vector:
+// the outcomes must not depend on them. Every rollout resolved in a shared setup, forwards
+// and then backwards, or in a fresh one with its hint at the path's end, equals the same
+// rollout in a fresh setup, bit for bit. Random scenes with the responder's log rounded as
+// above (paths of many segments), and crossings of a straight responder (one segment) by a
+// slow initiator whose heading steps every few samples, so that rollouts touch the one
+// segment under different initiator heading vectors.
+int expect_outcomes_independent_of_history(const ConflictCase& c, const std::string& name) {
+  const SeverityConfig severity;
+  int collisions = 0;
+  const RolloutSetup shared = make_rollout_setup(c, RolloutOptions{});
+  const std::vector<ResponderMotion> motions = motion_grid(shared, c.por);
+  const std::vector<int> hits = first_hits_fast(shared, motions);
+  std::vector<RolloutOutcome> forwards(motions.size());
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    forwards[m] = resolve_outcome(shared, motions[m], hits[m], severity);
+  }
+  for (std::size_t m = motions.size(); m-- > 0;) {
+    const RolloutOutcome backwards = resolve_outcome(shared, motions[m], hits[m], severity);
+    const RolloutSetup fresh = make_rollout_setup(c, RolloutOptions{});
+    const RolloutOutcome alone = resolve_outcome(fresh, motions[m], hits[m], severity);
+    fresh.contact_segment = fresh.path.segments().size() - 1;  // as far as a hint can be
+    const RolloutOutcome far = resolve_outcome(fresh, motions[m], hits[m], severity);
+    for (const RolloutOutcome* o : {&std::as_const(forwards[m]), &backwards, &far}) {
+      EXPECT_EQ(o->collision, alone.collision) << name << ' ' << m;
+      EXPECT_EQ(o->level, alone.level) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->t_contact, alone.t_contact)) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->delta_v[0], alone.delta_v[0])) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->delta_v[1], alone.delta_v[1])) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->contact_speed, alone.contact_speed)) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->responder_yaw_rate, alone.responder_yaw_rate)) << name << ' ' << m;
+      EXPECT_TRUE(same_bits(o->injury_risk, alone.injury_risk)) << name << ' ' << m;
+    }
+    collisions += alone.collision;
+  }
+  return collisions;
+}
+
 TEST(RolloutKernel, AnOutcomeDoesNotDependOnTheRolloutsResolvedBefore) {
   std::mt19937_64 rng(1414);
-  const SeverityConfig severity;
   int collisions = 0;
   std::size_t segments = 0;
   for (int scene = 0; scene < 60; ++scene) {
@@ -300,35 +334,21 @@ TEST(RolloutKernel, AnOutcomeDoesNotDependOnTheRolloutsResolvedBefore) {
       r.x = std::round(r.x * 1e9) / 1e9;
       r.y = std::round(r.y * 1e9) / 1e9;
     }
-    const RolloutSetup shared = make_rollout_setup(c, RolloutOptions{});
-    segments += shared.path.segments().size();
-    const std::vector<ResponderMotion> motions = motion_grid(shared, c.por);
-    const std::vector<int> hits = first_hits_fast(shared, motions);
-    std::vector<RolloutOutcome> forwards(motions.size());
-    for (std::size_t m = 0; m < motions.size(); ++m) {
-      forwards[m] = resolve_outcome(shared, motions[m], hits[m], severity);
-    }
-    for (std::size_t m = motions.size(); m-- > 0;) {
-      const RolloutOutcome backwards = resolve_outcome(shared, motions[m], hits[m], severity);
-      const RolloutSetup fresh = make_rollout_setup(c, RolloutOptions{});
-      const RolloutOutcome alone = resolve_outcome(fresh, motions[m], hits[m], severity);
-      fresh.contact_segment = fresh.path.segments().size() - 1;  // as far as a hint can be
-      const RolloutOutcome far = resolve_outcome(fresh, motions[m], hits[m], severity);
-      for (const RolloutOutcome* o : {&std::as_const(forwards[m]), &backwards, &far}) {
-        ASSERT_EQ(o->collision, alone.collision) << scene << ' ' << m;
-        ASSERT_EQ(o->level, alone.level) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->t_contact, alone.t_contact)) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->delta_v[0], alone.delta_v[0])) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->delta_v[1], alone.delta_v[1])) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->contact_speed, alone.contact_speed)) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->responder_yaw_rate, alone.responder_yaw_rate)) << scene << ' ' << m;
-        ASSERT_TRUE(same_bits(o->injury_risk, alone.injury_risk)) << scene << ' ' << m;
-      }
-      collisions += alone.collision;
-    }
+    segments += make_rollout_setup(c, RolloutOptions{}).path.segments().size();
+    collisions += expect_outcomes_independent_of_history(c, "random " + std::to_string(scene));
   }
   EXPECT_GT(collisions, 200);
   EXPECT_GT(segments, 60 * 20);
+  int weaving = 0;
+  for (double offset : {0.2, 0.6, 1.0, 1.4}) {
+    ConflictCase c = test::crossing({.initiator_speed = 2.0, .offset = offset, .dt = 0.02});
+    ASSERT_EQ(make_rollout_setup(c, RolloutOptions{}).path.segments().size(), 1u);
+    for (std::size_t k = 0; k < c.initiator.samples.size(); ++k) {
+      c.initiator.samples[k].heading += 0.01 * static_cast<double>(k / 5 % 4);
+    }
+    weaving += expect_outcomes_independent_of_history(c, "weaving " + std::to_string(offset));
+  }
+  EXPECT_GT(weaving, 40);
 }
 
 }  // namespace

@@ -43,6 +43,15 @@ struct RolloutSetup {
   /// together on the path; any index gives the same segments). A hint kept across calls: it
   /// makes the setup, like its path, a one-thread object.
   mutable std::size_t contact_segment = 0;
+  /// Per responder path segment j (empty until a refinement needs them): the face axes of the
+  /// initiator's frame with the heading vector `initiator_axis` and the responder's frame on
+  /// segment j, as the last refinement there computed them; a cache with the same proviso.
+  struct SegmentAxes {
+    bool known = false;
+    Vec2 initiator_axis = Vec2::Zero();
+    FaceAxes axes;
+  };
+  mutable std::vector<SegmentAxes> segment_axes;
 };
 
 /// Builds the setup; throws std::invalid_argument when por_outside_logs(conflict) objects.
