@@ -1,8 +1,10 @@
 #include "fraccol/risk/geometry.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 namespace fraccol::risk {
@@ -108,11 +110,14 @@ struct Polygon {
 // Sutherland–Hodgman: clips `subject` (closed) by the half-plane left of the directed edge
 // p→q. Each vertex's side is computed once (the two edges at a vertex share it), and which
 // vertices are kept and which edges cross the line are bits of two masks; a subject wholly
-// inside or wholly outside is not copied (`out` is then left as it was).
+// inside or wholly outside is not copied (`out` is then left as it was). `count` is
+// subject.n, as a std::integral_constant where the caller knows it.
 enum class Clip { kInside, kOutside, kClipped };
-Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
+template <class Count>
+Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out, Count count) {
   const Vec2 edge = q - p;
-  const std::size_t m = subject.n;
+  const std::size_t m = count;
+  assert(m == subject.n);
   std::array<double, Polygon::kMaxVertices + 1> side;
   unsigned kept = 0;  // bit i: vertex i on the kept side (side ≥ 0)
   for (std::size_t i = 0; i < m; ++i) {
@@ -147,8 +152,19 @@ const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
   buffers[0].close();
   const std::array<Vec2, 4> cb = corners(b);
   for (std::size_t i = 0; i < cb.size(); ++i) {
-    switch (clip_left_of(buffers[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1],
-                         buffers[1 - now])) {
+    const Polygon& subject = buffers[now];
+    const Vec2& p = cb[i];
+    const Vec2& q = cb[i + 1 == cb.size() ? 0 : i + 1];
+    Polygon& out = buffers[1 - now];
+    // The common counts (a's four corners until a clip cuts, then a corner or two cut off)
+    // as constants, whose loops the compiler unrolls.
+    using std::integral_constant;
+    const Clip clip =
+        subject.n == 4   ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 4>{})
+        : subject.n == 5 ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 5>{})
+        : subject.n == 6 ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 6>{})
+                         : clip_left_of(subject, p, q, out, subject.n);
+    switch (clip) {
       case Clip::kOutside:
         buffers[now].n = 0;
         return buffers[now];
