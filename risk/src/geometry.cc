@@ -1,8 +1,10 @@
 #include "fraccol/risk/geometry.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 namespace fraccol::risk {
@@ -27,20 +29,15 @@ Vec2 canonical_axis(const Vec2& axis) {
 
 double dot(const Vec2& p, const Vec2& q) { return p.x() * q.x() + p.y() * q.y(); }
 
-// The separating-axis test's face normals (a's two, then b's two, as they are: not yet
-// canonical) and the half extent of each box's projection onto each.
+// face_axes (geometry.h): the separating-axis test's face normals and the half extent of
+// each box's projection onto each.
 // A box's half extent along a unit axis n is ½L·|u·n| + ½W·|v·n| (v = ẑ × u). The absolute
 // values need no canonical orientation, and of the sixteen products only four differ, each
 // computed once, bit for bit as the projection would: along its own axes a box's cross term
 // is exactly 0 (so its extent is ½L·(u·u) or ½W·(u·u)), and between the boxes
 // |u_a·u_b| = |v_a·v_b| and |u_a·v_b| = |v_a·u_b| exactly (IEEE products commute, and a
 // difference rounds to the negation of the reversed difference).
-struct FaceAxes {
-  std::array<Vec2, 4> axis;
-  std::array<double, 4> half_a, half_b;
-};
-
-FaceAxes face_axes(const OrientedBox& a, const Vec2& ua, const OrientedBox& b, const Vec2& ub) {
+FaceAxes axes_of(const OrientedBox& a, const Vec2& ua, const OrientedBox& b, const Vec2& ub) {
   const Vec2 va(-ua.y(), ua.x()), vb(-ub.y(), ub.x());
   const double la = 0.5 * a.length, wa = 0.5 * a.width;
   const double lb = 0.5 * b.length, wb = 0.5 * b.width;
@@ -63,13 +60,12 @@ Push push(const Vec2& axis, const Vec2& ca, double ha, const Vec2& cb, double hb
 }
 
 // The four face normals of the two boxes with the projection overlap on each.
-std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua,
-                                            const OrientedBox& b, const Vec2& ub) {
-  const FaceAxes f = face_axes(a, ua, b, ub);
+std::array<AxisPenetration, 4> penetrations(const FramedBox& a, const FramedBox& b) {
+  const FaceAxes f = axes_of(a.box, a.u, b.box, b.u);
   std::array<AxisPenetration, 4> out;
   for (std::size_t i = 0; i < 4; ++i) {
     const Vec2 axis = canonical_axis(f.axis[i]);
-    const Push p = push(axis, a.center, f.half_a[i], b.center, f.half_b[i]);
+    const Push p = push(axis, a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
     out[i] = p.forward <= p.backward ? AxisPenetration{axis, axis, p.forward}
                                      : AxisPenetration{axis, -axis, p.backward};
   }
@@ -78,12 +74,10 @@ std::array<AxisPenetration, 4> penetrations(const OrientedBox& a, const Vec2& ua
 
 // The least of the four penetrations' depths, without their normals: reversing an axis
 // exactly swaps its two pushes, so the axes need no canonical orientation here.
-double least_penetration_depth(const OrientedBox& a, const Vec2& ua, const OrientedBox& b,
-                               const Vec2& ub) {
-  const FaceAxes f = face_axes(a, ua, b, ub);
+double least_penetration_depth(const FaceAxes& f, const Vec2& ca, const Vec2& cb) {
   double least = 0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const Push p = push(f.axis[i], a.center, f.half_a[i], b.center, f.half_b[i]);
+    const Push p = push(f.axis[i], ca, f.half_a[i], cb, f.half_b[i]);
     const double depth = p.forward <= p.backward ? p.forward : p.backward;
     least = i == 0 ? depth : std::min(least, depth);
   }
@@ -104,39 +98,47 @@ const AxisPenetration& least_penetration(const std::array<AxisPenetration, 4>& p
 }
 
 // A convex polygon of at most 8 vertices: the intersection of two quadrilaterals, kept on
-// the stack because box_contact runs once per colliding rollout.
+// the stack because box_contact runs once per colliding rollout. v[n] repeats v[0] (close()),
+// so that the edge from each vertex to the next needs no wrap.
 struct Polygon {
-  std::array<Vec2, 8> v;
+  static constexpr std::size_t kMaxVertices = 8;
+  std::array<Vec2, kMaxVertices + 1> v;
   std::size_t n = 0;
+  void close() { v[n] = v[0]; }
 };
 
-// Sutherland–Hodgman: clips `subject` by the half-plane left of the directed edge p→q.
-// Each vertex's side is computed once (the two edges at a vertex share it); a subject
-// wholly inside or wholly outside is not copied (`out` is then left as it was).
+// Sutherland–Hodgman: clips `subject` (closed) by the half-plane left of the directed edge
+// p→q. Each vertex's side is computed once (the two edges at a vertex share it), and which
+// vertices are kept and which edges cross the line are bits of two masks; a subject wholly
+// inside or wholly outside is not copied (`out` is then left as it was). `count` is
+// subject.n, as a std::integral_constant where the caller knows it.
 enum class Clip { kInside, kOutside, kClipped };
-Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out) {
+template <class Count>
+Clip clip_left_of(const Polygon& subject, const Vec2& p, const Vec2& q, Polygon& out, Count count) {
   const Vec2 edge = q - p;
-  std::array<double, 8> side;
-  bool all_in = true, any_in = false;
-  for (std::size_t i = 0; i < subject.n; ++i) {
+  const std::size_t m = count;
+  assert(m == subject.n);
+  std::array<double, Polygon::kMaxVertices + 1> side;
+  unsigned kept = 0;  // bit i: vertex i on the kept side (side ≥ 0)
+  for (std::size_t i = 0; i < m; ++i) {
     side[i] = cross(edge, subject.v[i] - p);
-    all_in = all_in && side[i] >= 0;
-    any_in = any_in || side[i] >= 0;
+    kept |= static_cast<unsigned>(side[i] >= 0) << i;
   }
-  if (all_in) return Clip::kInside;
-  if (!any_in) return Clip::kOutside;
+  if (kept == (1u << m) - 1) return Clip::kInside;
+  if (kept == 0) return Clip::kOutside;
+  side[m] = side[0];
+  // Bit i: vertex i and the next one lie on different sides.
+  const unsigned crossing = kept ^ ((kept >> 1) | ((kept & 1u) << (m - 1)));
   std::size_t n = 0;
-  for (std::size_t i = 0; i < subject.n; ++i) {
-    const std::size_t j = i + 1 == subject.n ? 0 : i + 1;
+  for (std::size_t i = 0; i < m; ++i) {
     const Vec2& cur = subject.v[i];
-    const double sc = side[i];
-    const double sn = side[j];
-    if (sc >= 0 && n < out.v.size()) out.v[n++] = cur;
-    if ((sc >= 0) != (sn >= 0) && n < out.v.size()) {
-      out.v[n++] = cur + (sc / (sc - sn)) * (subject.v[j] - cur);
+    if ((kept >> i & 1u) && n < Polygon::kMaxVertices) out.v[n++] = cur;
+    if ((crossing >> i & 1u) && n < Polygon::kMaxVertices) {
+      out.v[n++] = cur + (side[i] / (side[i] - side[i + 1])) * (subject.v[i + 1] - cur);
     }
   }
   out.n = n;
+  out.close();
   return Clip::kClipped;
 }
 
@@ -147,10 +149,22 @@ const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
   std::size_t now = 0;
   buffers[0].n = 0;
   for (const Vec2& c : corners(a)) buffers[0].v[buffers[0].n++] = c;
+  buffers[0].close();
   const std::array<Vec2, 4> cb = corners(b);
   for (std::size_t i = 0; i < cb.size(); ++i) {
-    switch (clip_left_of(buffers[now], cb[i], cb[i + 1 == cb.size() ? 0 : i + 1],
-                         buffers[1 - now])) {
+    const Polygon& subject = buffers[now];
+    const Vec2& p = cb[i];
+    const Vec2& q = cb[i + 1 == cb.size() ? 0 : i + 1];
+    Polygon& out = buffers[1 - now];
+    // The common counts (a's four corners until a clip cuts, then a corner or two cut off)
+    // as constants, whose loops the compiler unrolls.
+    using std::integral_constant;
+    const Clip clip =
+        subject.n == 4   ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 4>{})
+        : subject.n == 5 ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 5>{})
+        : subject.n == 6 ? clip_left_of(subject, p, q, out, integral_constant<std::size_t, 6>{})
+                         : clip_left_of(subject, p, q, out, subject.n);
+    switch (clip) {
       case Clip::kOutside:
         buffers[now].n = 0;
         return buffers[now];
@@ -164,7 +178,7 @@ const Polygon& intersection_polygon(const FramedBox& a, const FramedBox& b,
   return buffers[now];
 }
 
-// Area and area centroid of a simple polygon (shoelace); the vertex mean and area 0 when the
+// Area and area centroid of a simple closed polygon (shoelace); the vertex mean and area 0 when the
 // area vanishes.
 Overlap area_centroid(const Polygon& poly) {
   const Vec2 origin = poly.v[0];  // shifting to a vertex keeps the sums well conditioned
@@ -173,7 +187,7 @@ Overlap area_centroid(const Polygon& poly) {
   // The first term, from the origin itself, is an exact zero: the sums start at the second.
   for (std::size_t i = 1; i < poly.n; ++i) {
     const Vec2 p = poly.v[i] - origin;
-    const Vec2 q = poly.v[i + 1 == poly.n ? 0 : i + 1] - origin;
+    const Vec2 q = poly.v[i + 1] - origin;
     const double w = cross(p, q);
     twice_area += w;
     weighted += w * (p + q);
@@ -229,15 +243,22 @@ std::optional<Contact> box_contact(const OrientedBox& a, const OrientedBox& b) {
 
 // Every depth above the tolerance is the least one above it.
 bool boxes_overlap(const FramedBox& a, const FramedBox& b) {
-  return least_penetration_depth(a.box, a.u, b.box, b.u) > kTouchTolerance;
+  return least_penetration_depth(axes_of(a.box, a.u, b.box, b.u), a.box.center, b.box.center) >
+         kTouchTolerance;
 }
 
 double box_separation(const FramedBox& a, const FramedBox& b) {
-  return -least_penetration_depth(a.box, a.u, b.box, b.u);
+  return -least_penetration_depth(axes_of(a.box, a.u, b.box, b.u), a.box.center, b.box.center);
+}
+
+FaceAxes face_axes(const FramedBox& a, const FramedBox& b) { return axes_of(a.box, a.u, b.box, b.u); }
+
+double box_separation(const FaceAxes& axes, const Vec2& ca, const Vec2& cb) {
+  return -least_penetration_depth(axes, ca, cb);
 }
 
 std::optional<Contact> box_contact(const FramedBox& a, const FramedBox& b) {
-  const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
+  const std::array<AxisPenetration, 4> pens = penetrations(a, b);
   if (!all_overlap(pens)) return std::nullopt;
   const AxisPenetration& least = least_penetration(pens);
   std::array<Polygon, 2> buffers;
@@ -259,7 +280,7 @@ Overlap box_overlap(const FramedBox& a, const FramedBox& b) {
 // both orientations pick the same normal and depth; only a tie, which needs a depth ≥ 0, could
 // pick the opposite normal.
 std::array<FacePenetration, 4> face_separations(const FramedBox& a, const FramedBox& b) {
-  const FaceAxes f = face_axes(a.box, a.u, b.box, b.u);
+  const FaceAxes f = axes_of(a.box, a.u, b.box, b.u);
   std::array<FacePenetration, 4> out;
   for (std::size_t i = 0; i < 4; ++i) {
     const Push p = push(f.axis[i], a.box.center, f.half_a[i], b.box.center, f.half_b[i]);
@@ -270,7 +291,7 @@ std::array<FacePenetration, 4> face_separations(const FramedBox& a, const Framed
 }
 
 std::array<FacePenetration, 4> face_penetrations(const FramedBox& a, const FramedBox& b) {
-  const std::array<AxisPenetration, 4> pens = penetrations(a.box, a.u, b.box, b.u);
+  const std::array<AxisPenetration, 4> pens = penetrations(a, b);
   std::array<FacePenetration, 4> out;
   for (std::size_t i = 0; i < pens.size(); ++i) out[i] = {pens[i].normal, pens[i].depth};
   return out;
