@@ -202,11 +202,19 @@ class PlainRowReader {
     }
     // (A quote in the part read leaves some cell not of the common shape: a number stops at
     // it, short of its comma, and read_cell refuses a text that holds one.)
+    //
+    // read_cell may look as far as the line's end (plain_decimal reads whole words while
+    // they lie before the end it is given): what it makes of a cell is the same as if the
+    // line ended at `end`, since the byte there, when it is not the line's end, is the
+    // shared comma after cell stop − 1, where a number and a text both stop.
     const char* const begin = line.data();
     const char* const end = begin + until;
+    const char* const line_end = begin + line.size();
+    assert(end == line_end || *end == ',');
     const char* p = begin + from;
     for (std::size_t cell = first; cell < stop; ++cell) {
-      const char* const cell_stop = read_cell(cell_column_[cell], p, end, out);
+      const char* const cell_stop = read_cell(cell_column_[cell], p, line_end, out);
+      assert(cell_stop == nullptr || cell_stop <= end);
       if (cell_stop == nullptr) return false;
       cell_end_[cell] = static_cast<std::size_t>(cell_stop - begin);
       // The cell ends where its value does: at a comma, or where the read part ends.

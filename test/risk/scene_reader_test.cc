@@ -9,11 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
+#include "fraccol/risk/csv.h"
 #include "fraccol/risk/error.h"
 
 namespace fraccol::risk {
@@ -487,6 +491,85 @@ TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
           << cells[i] << (last ? " (last cell)" : "");
     }
   }
+}
+
+// csv::plain_decimal against its contract, on every shape of text and every distance to the
+// end of what it may read (its fast path loads whole words, so a number near the end takes
+// the other path): it reads the longest -?d+(.d+)? at the start exactly when that has at
+// most 19 digits forming an integer m <= 2^53, returning its end and from_chars's value for
+// it bit for bit; nullptr otherwise. Random texts (0-24 integer digits, 0-26 fraction
+// digits, a sign, leading zeros, a point without digits, something after the number) and
+// the edges: 2^53 and 2^53 + 1, 19 and 20 digits, 7 and 8 integer digits, 7, 8, 15, 16 and
+// 22 fraction digits, zeros with a sign.
+TEST(PlainDecimal, ReadsExactlyWhatItsContractSaysAsFromCharsDoes) {
+  // The contract, from the text alone: the end of the plain decimal at the start of `text`
+  // and its m, or nullopt when there is none or it is past the limits.
+  const auto expected_end = [](std::string_view text) -> std::optional<std::size_t> {
+    std::size_t i = text.starts_with('-') ? 1 : 0;
+    std::uint64_t m = 0;  // of the first 19 digits: more are refused by count
+    std::size_t count = 0;
+    const auto digits = [&] {
+      const std::size_t from = i;
+      for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
+        if (++count <= 19) m = m * 10 + static_cast<std::uint64_t>(text[i] - '0');
+      }
+      return i - from;
+    };
+    if (digits() == 0) return std::nullopt;
+    if (i < text.size() && text[i] == '.') {
+      ++i;
+      if (digits() == 0) return std::nullopt;
+    }
+    if (count > 19 || m > (std::uint64_t{1} << 53)) return std::nullopt;
+    return i;
+  };
+  std::vector<std::string> numbers = {
+      "0", "-0", "0.0", "-0.0", "00.000", "1", "-1", "1.", "-.5", ".5", "-", "", "+1", "1e5",
+      "1.5e3", "9007199254740992", "9007199254740993", "900719925474099.2",
+      "90071992547409.93", "1234567890123456789", "12345678901234567890",
+      "1.234567890123456789", "0.0000000000000000001", "0.00000000000000000001",
+      "1234567.5", "12345678.5", "1.1234567", "1.12345678", "1.123456789012345",
+      "1.1234567890123456", "0.0000000000000000000001", "0.00000000000000000000001",
+      "523.307634867", "-111.570438381", "0.955308188", "15.175113915", "4.5", "9.94",
+      "1x", "1.x", "1..5", "1.5.5", "--1", "1,5", "1\"5"};
+  std::mt19937_64 rng(1414);
+  for (int i = 0; i < 30000; ++i) {
+    std::string text = rng() % 2 ? "-" : "";
+    const int int_digits = static_cast<int>(rng() % 25);
+    const int frac_digits = static_cast<int>(rng() % 27);
+    const bool zeros = rng() % 4 == 0;  // leading zeros, or a zero m
+    for (int d = 0; d < int_digits; ++d) text += static_cast<char>('0' + (zeros ? 0 : rng() % 10));
+    if (frac_digits > 0 || rng() % 8 == 0) text += '.';
+    for (int d = 0; d < frac_digits; ++d) text += static_cast<char>('0' + rng() % 10);
+    numbers.push_back(text);
+  }
+  const std::vector<std::string> afters = {"", ",", ",1.5,2", "e3", ".", "\"", "0123456789.0123456789"};
+  std::size_t accepted = 0;
+  for (const std::string& number : numbers) {
+    for (const std::string& after : afters) {
+      // The number then `after`, cut at every length from the number's end to 24 bytes past.
+      const std::string whole = number + after + std::string(24, ',');
+      for (std::size_t size = number.size(); size <= number.size() + 24; ++size) {
+        // In a buffer of exactly its size, so that a read past its end is one (memcheck).
+        const std::unique_ptr<char[]> exact = std::make_unique_for_overwrite<char[]>(size);
+        std::copy_n(whole.data(), size, exact.get());
+        const std::string_view text(exact.get(), size);
+        double value = -1;
+        const char* const stop = csv::plain_decimal(text.data(), text.data() + text.size(), value);
+        const std::optional<std::size_t> end = expected_end(text);
+        ASSERT_EQ(stop != nullptr, end.has_value()) << "'" << text << "'";
+        if (!stop) continue;
+        ++accepted;
+        ASSERT_EQ(static_cast<std::size_t>(stop - text.data()), *end) << "'" << text << "'";
+        double from = 0;
+        const auto [ptr, ec] = std::from_chars(text.data(), stop, from);
+        ASSERT_TRUE(ec == std::errc() && ptr == stop) << "'" << text << "'";
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(value), std::bit_cast<std::uint64_t>(from))
+            << "'" << text << "'";
+      }
+    }
+  }
+  EXPECT_GT(accepted, numbers.size() * 10);  // most texts are plain decimals within the limits
 }
 
 // A row's cells that repeat the previous row's text keep its values unread (the reader's
