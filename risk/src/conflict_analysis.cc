@@ -196,25 +196,25 @@ struct GridSeries {
 
 GridSeries grid_series(const Trajectory& x, const Grid& grid) {
   GridSeries g;
-  std::vector<double> times(grid.size), midpoints(grid.size);
-  for (std::size_t k = 0; k < grid.size; ++k) {
-    times[k] = grid.t(k);
-    midpoints[k] = times[k] + grid.step / 2;
-  }
-  g.state = x.states_at(times);
+  g.state.resize(grid.size);
   g.u.resize(grid.size);
   g.logged.resize(grid.size);
+  g.accel.resize(grid.size);
+  g.yaw_rate.resize(grid.size);
+  // One walk at the grid times, one at the midpoints: x.states_at and x.accelerations_at,
+  // x.yaw_rates_at of those times, without their vectors.
+  TrajectoryWalk at_times(x), at_midpoints(x);
   for (std::size_t k = 0; k < grid.size; ++k) {
+    const double t = grid.t(k);
+    g.state[k] = at_times.state_at(t);
     // A log that keeps its heading (a straight road) needs one sine and cosine.
     const double h = g.state[k].heading;
     const bool same = k > 0 && same_bits(h, g.state[k - 1].heading);
     g.u[k] = same ? g.u[k - 1] : direction(h);
-    g.logged[k] = logged_at(x, times[k]);
-  }
-  g.accel = x.accelerations_at(midpoints);
-  g.yaw_rate = x.yaw_rates_at(midpoints);
-  for (std::size_t k = 0; k < grid.size; ++k) {
-    if (!g.logged[k]) g.accel[k] = g.yaw_rate[k] = 0;
+    g.logged[k] = logged_at(x, t);
+    const TrajectoryWalk::Rates rates = at_midpoints.rates_at(t + grid.step / 2);
+    g.accel[k] = g.logged[k] ? rates.acceleration : 0;
+    g.yaw_rate[k] = g.logged[k] ? rates.yaw_rate : 0;
   }
   return g;
 }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
@@ -128,6 +131,43 @@ TEST(Trajectory, FindsTheIntervalOnIrregularTimeSteps) {
     const double expected = a.x + (t - a.t) / (b.t - a.t) * (b.x - a.x);
     EXPECT_NEAR(tr.state_at(t).x, expected, 1e-9) << "t = " << t;
     EXPECT_NEAR(tr.acceleration_at(t), (b.speed - a.speed) / (b.t - a.t), 1e-9);
+  }
+}
+
+// A walk's answers are the point queries' at every time, bit for bit: on irregular samples
+// whose headings cross ±pi, at times before, inside (at samples and between them, repeated)
+// and after the log; for a single sample too.
+TEST(TrajectoryWalk, AnswersAsThePointQueriesBitForBit) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> step(0.005, 0.5), value(-1, 1);
+  std::vector<AgentState> samples;
+  double heading = 3.0;
+  for (double t = 0.25; t < 15; t += step(rng)) {
+    heading = std::remainder(heading + 0.8 * value(rng), 2 * pi);
+    samples.push_back({t, 100 * value(rng), 100 * value(rng), heading, 20 * value(rng)});
+  }
+  std::vector<double> times = {-1.0, 0.25, 0.25};
+  std::uniform_real_distribution<double> when(-0.5, 16);
+  for (int k = 0; k < 3000; ++k) times.push_back(when(rng));
+  for (std::size_t i = 0; i < samples.size(); i += 7) times.push_back(samples[i].t);
+  times.push_back(samples.back().t);
+  std::sort(times.begin(), times.end());
+  for (const Trajectory& tr : {make(samples), make({{2.0, 3, 4, 1.0, 7}})}) {
+    TrajectoryWalk states(tr), rates(tr), accel(tr), yaw(tr);
+    for (double t : times) {
+      const AgentState a = states.state_at(t), b = tr.state_at(t);
+      ASSERT_EQ(bits(a.t), bits(b.t)) << t;
+      ASSERT_EQ(bits(a.x), bits(b.x)) << t;
+      ASSERT_EQ(bits(a.y), bits(b.y)) << t;
+      ASSERT_EQ(bits(a.heading), bits(b.heading)) << t;
+      ASSERT_EQ(bits(a.speed), bits(b.speed)) << t;
+      const TrajectoryWalk::Rates r = rates.rates_at(t);
+      ASSERT_EQ(bits(r.acceleration), bits(tr.acceleration_at(t))) << t;
+      ASSERT_EQ(bits(r.yaw_rate), bits(tr.yaw_rate_at(t))) << t;
+      ASSERT_EQ(bits(accel.acceleration_at(t)), bits(tr.acceleration_at(t))) << t;
+      ASSERT_EQ(bits(yaw.yaw_rate_at(t)), bits(tr.yaw_rate_at(t))) << t;
+    }
   }
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // Logged motion of one agent. World frame, SI units: x, y of the box centre in metres,
 // heading in radians counter-clockwise from +x, speed in m/s along the heading, t in s.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fraccol/risk/agent.h"
+#include "fraccol/risk/geometry.h"
 
 namespace fraccol::risk {
 
@@ -41,6 +43,81 @@ struct Trajectory {
   /// acceleration_at and yaw_rate_at for each of `times` (non-decreasing), in one pass.
   std::vector<double> accelerations_at(const std::vector<double>& times) const;
   std::vector<double> yaw_rates_at(const std::vector<double>& times) const;
+};
+
+/// A trajectory read at non-decreasing times in one forward walk over its samples: the batch
+/// queries above are made of it, and a loop that reads a log sample by sample uses it
+/// directly (inline, so that such a loop pays no call per sample). One walk serves one
+/// sequence of times; its answers are Trajectory's at those times.
+class TrajectoryWalk {
+ public:
+  /// `x` must outlive the walk.
+  explicit TrajectoryWalk(const Trajectory& x) : s_(x.samples) {}
+
+  /// Trajectory::state_at(t); t no earlier than the time of the walk's previous query.
+  AgentState state_at(double t) {
+    if (s_.size() == 1 || t <= s_.front().t) return s_.front();
+    if (t >= s_.back().t) return s_.back();
+    advance(t);
+    return interpolate(s_[i_], s_[i_ + 1], t);
+  }
+  /// Trajectory::acceleration_at(t) and yaw_rate_at(t), of the one interval holding t.
+  struct Rates {
+    double acceleration = 0;  ///< [m/s²]
+    double yaw_rate = 0;      ///< [rad/s]
+  };
+  Rates rates_at(double t) {
+    if (s_.size() < 2) return {};
+    const std::size_t i = interval_at(t);
+    return {slope_of_speed(s_[i], s_[i + 1]), turn_rate(s_[i], s_[i + 1])};
+  }
+  double acceleration_at(double t) {
+    if (s_.size() < 2) return 0;
+    const std::size_t i = interval_at(t);
+    return slope_of_speed(s_[i], s_[i + 1]);
+  }
+  double yaw_rate_at(double t) {
+    if (s_.size() < 2) return 0;
+    const std::size_t i = interval_at(t);
+    return turn_rate(s_[i], s_[i + 1]);
+  }
+
+  /// Linear interpolation at t between two samples (heading along the shorter arc).
+  static AgentState interpolate(const AgentState& a, const AgentState& b, double t) {
+    const double u = (t - a.t) / (b.t - a.t);
+    AgentState out;
+    out.t = t;
+    out.x = a.x + u * (b.x - a.x);
+    out.y = a.y + u * (b.y - a.y);
+    out.heading = wrap_angle(a.heading + u * heading_change(a, b));
+    out.speed = a.speed + u * (b.speed - a.speed);
+    return out;
+  }
+  static double slope_of_speed(const AgentState& a, const AgentState& b) {
+    return (b.speed - a.speed) / (b.t - a.t);
+  }
+  static double heading_change(const AgentState& a, const AgentState& b) {
+    return wrap_angle(b.heading - a.heading);
+  }
+  static double turn_rate(const AgentState& a, const AgentState& b) {
+    return heading_change(a, b) / (b.t - a.t);
+  }
+
+ private:
+  // The walk's interval: the one with s[i].t <= t < s[i+1].t, for t inside the log.
+  void advance(double t) {
+    while (s_[i_ + 1].t <= t) ++i_;
+  }
+  // Index of the interval holding t, clamped to the first and last; two samples at least.
+  std::size_t interval_at(double t) {
+    if (t >= s_.back().t) return s_.size() - 2;
+    if (!(t > s_.front().t)) return 0;
+    advance(t);
+    return i_;
+  }
+
+  const std::vector<AgentState>& s_;
+  std::size_t i_ = 0;
 };
 
 }  // namespace fraccol::risk
