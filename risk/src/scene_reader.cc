@@ -152,8 +152,7 @@ class PlainRowReader {
  public:
   /// `cell_column`: the column of each cell in file order.
   explicit PlainRowReader(std::vector<SceneColumn> cell_column)
-      : cell_column_(std::move(cell_column)), cell_end_(cell_column_.size()),
-        previous_end_(cell_column_.size()) {
+      : cell_column_(std::move(cell_column)), cell_end_(cell_column_.size()) {
     // A cell is a bit of a 64-bit mask here: a header names each known column at most once.
     static_assert(kSceneColumns.size() < 64);
     assert(cell_column_.size() <= kSceneColumns.size() && "one cell per known column");
@@ -175,7 +174,9 @@ class PlainRowReader {
     const std::size_t cells = cell_column_.size();
     // Cells [first, stop) are read, from byte `from` to byte `until` (the comma before cell
     // `stop`, or the line's end); the others are the previous row's, at the same place from
-    // the line's start (those before) or its end (those after).
+    // the line's start (those before) or its end (those after). cell_end_ holds the previous
+    // line's cell ends and becomes this line's in place: those before stay, those after move
+    // with the line's end, those between are read.
     std::size_t first = 0, stop = cells, from = 0, until = line.size();
     same_agent_ = false;
     if (std::exchange(previous_valid_, false)) {
@@ -183,16 +184,15 @@ class PlainRowReader {
       const std::size_t prefix = common_prefix(line, previous);
       const std::size_t suffix = common_suffix(line, previous);
       // A cell before is shared with the comma after it, one after with the comma before it.
-      while (first < cells - 1 && previous_end_[first] < prefix) ++first;
+      while (first < cells - 1 && cell_end_[first] < prefix) ++first;
       stop = std::max<std::size_t>(first, 1);
-      while (stop < cells && previous.size() - previous_end_[stop - 1] > suffix) ++stop;
-      from = first == 0 ? 0 : previous_end_[first - 1] + 1;
-      if (stop < cells) until = line.size() - (previous.size() - previous_end_[stop - 1]);
+      while (stop < cells && previous.size() - cell_end_[stop - 1] > suffix) ++stop;
+      from = first == 0 ? 0 : cell_end_[first - 1] + 1;
+      if (stop < cells) until = line.size() - (previous.size() - cell_end_[stop - 1]);
       const std::uint64_t kept = ((std::uint64_t{1} << first) - 1) | ~((std::uint64_t{1} << stop) - 1);
       same_agent_ = (agent_cells_ & ~kept) == 0;
-      for (std::size_t c = 0; c < first; ++c) cell_end_[c] = previous_end_[c];
-      for (std::size_t c = stop; c < cells; ++c) {
-        cell_end_[c] = previous_end_[c] + line.size() - previous.size();  // modulo 2^64
+      if (const std::size_t shift = line.size() - previous.size(); shift != 0) {
+        for (std::size_t c = stop; c < cells; ++c) cell_end_[c] += shift;  // modulo 2^64
       }
       // A row of as many cells as the previous one has the shared cells where they were and
       // the others between them, after `from` and before `until`; a line that leaves them
@@ -230,10 +230,9 @@ class PlainRowReader {
   }
 
  private:
-  // `line` and its cells' ends become the previous row's.
+  // `line` and its cells' ends (cell_end_) become the previous row's.
   bool keep(std::string_view line) {
     previous_line_.assign(line);
-    std::swap(previous_end_, cell_end_);
     previous_valid_ = true;
     return true;
   }
@@ -279,9 +278,9 @@ class PlainRowReader {
   }
 
   std::vector<SceneColumn> cell_column_;
-  std::vector<std::size_t> cell_end_;      ///< where each cell of the line being read ends
+  std::vector<std::size_t> cell_end_;  ///< where each cell of the previous line (while
+                                       ///< previous_valid_) or of the one being read ends
   std::string previous_line_;              ///< the last line read, while previous_valid_
-  std::vector<std::size_t> previous_end_;  ///< where each of its cells ends
   bool previous_valid_ = false;
   std::uint64_t agent_cells_ = 0;  ///< the cells (bit c: cell c) that describe the agent
   bool same_agent_ = false;        ///< see same_agent()
