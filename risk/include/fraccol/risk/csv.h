@@ -6,7 +6,11 @@
 // are skipped. Cells are never trimmed, so " 1.5" is not a number: silent trimming would hide
 // a mis-exported file. Every record keeps the 1-based physical line it starts on, and every
 // problem is an InputError naming file, line and column.
+#include <array>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -121,6 +125,7 @@ struct ParsedNumber {
 /// `value` and the end of its text returned; nullptr when the text there is not one, or has
 /// more digits than this fast path reads exactly (then parse_number decides). Whatever
 /// follows the number is the caller's: a cell ends at the returned pointer only if it does.
+/// Inline (below): the scene reader calls it for every cell it reads.
 const char* plain_decimal(const char* first, const char* last, double& value);
 
 /// The whole cell must be one finite decimal number (std::from_chars, general format): no
@@ -171,5 +176,158 @@ class Row {
   const Header& header_;
   const Record& record_;
 };
+
+// ---- plain_decimal ----
+
+namespace detail {
+
+inline constexpr std::uint64_t kZeros = 0x3030303030303030ULL;  // eight '0' characters
+
+// The value of eight decimal digits d[0..7] held as byte values 0..9 in `d`, d[0] (the most
+// significant) in the lowest byte: pairs, then quadruples, then the whole (Lemire's method,
+// as in fast_float's parse_eight_digits_unrolled).
+inline std::uint32_t eight_digits(std::uint64_t d) {
+  constexpr std::uint64_t kMask = 0x000000FF000000FFULL;
+  constexpr std::uint64_t kMul1 = 100 + (1000000ULL << 32);
+  constexpr std::uint64_t kMul2 = 1 + (10000ULL << 32);
+  d = d * 10 + (d >> 8);
+  return static_cast<std::uint32_t>(((d & kMask) * kMul1 + ((d >> 16) & kMask) * kMul2) >> 32);
+}
+
+inline constexpr std::array<std::uint64_t, 9> kScale = {
+    1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// How many of the eight bytes of `word` (the first in its lowest byte) lead as decimal
+// digits, 0 … 8. A byte's high bit is set where it is below '0' or above '9'; the lowest such
+// byte is exact (no carry or borrow reaches it from the digit bytes below), which is all
+// that counts.
+inline int leading_digits(std::uint64_t word) {
+  const std::uint64_t non_digit =
+      ((word + 0x4646464646464646ULL) | (word - kZeros)) & 0x8080808080808080ULL;
+  return std::countr_zero(non_digit) / 8;
+}
+
+// The value of the n (1 … 8) leading digits of `word`: moved to the top, as eight digits, n
+// of them after leading zeros.
+inline std::uint64_t value_of_leading(std::uint64_t word, int n) {
+  return eight_digits((word - kZeros) << (64 - 8 * n));
+}
+
+inline std::uint64_t load8(const char* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, 8);
+  return word;
+}
+
+// The digits from p on appended to m (m·10^n + their value); returns where they stop. Eight
+// bytes at a time while eight are left, the run of leading digits found without a branch
+// per digit (whose count would be mispredicted cell by cell). Past 19 digits m wraps; the
+// caller rejects those by count. Inlined: its constants then stay in registers across both
+// calls in plain_decimal.
+[[gnu::always_inline]] inline const char* append_digits(const char* p, const char* end,
+                                                        std::uint64_t& m) {
+  if constexpr (std::endian::native == std::endian::little) {
+    while (end - p >= 8) {
+      const std::uint64_t word = load8(p);
+      const int n = leading_digits(word);
+      if (n == 0) return p;
+      m = m * kScale[static_cast<std::size_t>(n)] + value_of_leading(word, n);
+      p += n;
+      if (n < 8) return p;
+    }
+  }
+  for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+    m = 10 * m + static_cast<std::uint64_t>(*p - '0');
+  }
+  return p;
+}
+
+// m / 10^fraction with the sign, or nullptr where that is not exact (see plain_decimal).
+[[gnu::always_inline]] inline const char* exact_decimal(bool negative, std::uint64_t m,
+                                                        std::size_t digits, std::size_t fraction,
+                                                        const char* stop, double& value) {
+  static constexpr std::array<double, 23> kPow10 = {
+      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  // At most 19 digits cannot overflow m; more (or m > 2^53) go to from_chars.
+  if (digits > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
+  const double magnitude = static_cast<double>(m) / kPow10[fraction];
+  value = negative ? -magnitude : magnitude;
+  return stop;
+}
+
+// plain_decimal for the shape of nearly every cell, at most 7 integer digits and, after a
+// point, at most 15 fraction digits, with the bytes it loads (8 from the first digit, 8 or
+// 16 from the point) inside [p, end): two or three words, no loop. nullptr with `done`
+// false where it does not decide (the cell is of another shape or too near `end`).
+[[gnu::always_inline]] inline const char* short_decimal(bool negative, const char* p,
+                                                        const char* end, double& value,
+                                                        bool& done) {
+  done = false;
+  if (end - p < 8) return nullptr;
+  const std::uint64_t word = load8(p);
+  const int n = leading_digits(word);
+  if (n == 8) return nullptr;
+  done = true;
+  if (n == 0) return nullptr;  // no digit
+  const std::uint64_t whole = value_of_leading(word, n);
+  const char* const point = p + n;
+  const auto digits = static_cast<std::size_t>(n);
+  if (*point != '.') return exact_decimal(negative, whole, digits, 0, point, value);
+  const char* const f = point + 1;
+  done = end - f >= 8;
+  if (!done) return nullptr;
+  const std::uint64_t low = load8(f);
+  const int k = leading_digits(low);
+  if (k == 0) return nullptr;  // a point without fraction digits
+  if (k < 8) {
+    const std::uint64_t m = whole * kScale[static_cast<std::size_t>(k)] + value_of_leading(low, k);
+    const auto fraction = static_cast<std::size_t>(k);
+    return exact_decimal(negative, m, digits + fraction, fraction, f + k, value);
+  }
+  done = end - f >= 16;
+  if (!done) return nullptr;
+  const std::uint64_t high = load8(f + 8);
+  const int k2 = leading_digits(high);
+  done = k2 < 8;
+  if (!done) return nullptr;
+  // (Past 19 digits m wraps, and exact_decimal rejects it by count.)
+  std::uint64_t m = whole * kScale[8] + value_of_leading(low, 8);
+  if (k2 > 0) m = m * kScale[static_cast<std::size_t>(k2)] + value_of_leading(high, k2);
+  const auto fraction = static_cast<std::size_t>(8 + k2);
+  return exact_decimal(negative, m, digits + fraction, fraction, f + fraction, value);
+}
+
+}  // namespace detail
+
+// The plain decimals that most cells hold, -?d+(.d+)?, read exactly when their digits form
+// an integer m ≤ 2^53 and there are at most 22 fraction digits f: m and 10^f are exact
+// doubles, so the one division m / 10^f is correctly rounded, which is what from_chars
+// returns. Anything else returns nullptr, for from_chars. Both paths, short_decimal's and the
+// loop's, find the same m, digit counts and end, so they return the same.
+[[gnu::always_inline]] inline const char* plain_decimal(const char* p, const char* const end,
+                                                        double& value) {
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  if constexpr (std::endian::native == std::endian::little) {
+    bool done = false;
+    const char* const stop = detail::short_decimal(negative, p, end, value, done);
+    if (done) return stop;
+  }
+  const char* const first = p;
+  std::uint64_t m = 0;
+  p = detail::append_digits(p, end, m);
+  if (p == first) return nullptr;
+  std::size_t digits = static_cast<std::size_t>(p - first);
+  std::size_t fraction = 0;
+  if (p != end && *p == '.') {
+    const char* const point = p++;
+    p = detail::append_digits(p, end, m);
+    fraction = static_cast<std::size_t>(p - point - 1);
+    if (fraction == 0) return nullptr;
+    digits += fraction;
+  }
+  return detail::exact_decimal(negative, m, digits, fraction, p, value);
+}
 
 }  // namespace fraccol::risk::csv
