@@ -203,18 +203,26 @@ GridSeries grid_series(const Trajectory& x, const Grid& grid) {
   g.yaw_rate.resize(grid.size);
   // One walk at the grid times, one at the midpoints: x.states_at and x.accelerations_at,
   // x.yaw_rates_at of those times, without their vectors.
+  // (Through pointers taken once: a store to `logged`, a char, may alias anything, and would
+  // have every vector's data pointer loaded again after it.)
   TrajectoryWalk at_times(x), at_midpoints(x);
+  AgentState* const state = g.state.data();
+  Vec2* const u = g.u.data();
+  char* const logged = g.logged.data();
+  double* const accel = g.accel.data();
+  double* const yaw_rate = g.yaw_rate.data();
   for (std::size_t k = 0; k < grid.size; ++k) {
     const double t = grid.t(k);
-    g.state[k] = at_times.state_at(t);
+    state[k] = at_times.state_at(t);
     // A log that keeps its heading (a straight road) needs one sine and cosine.
-    const double h = g.state[k].heading;
-    const bool same = k > 0 && same_bits(h, g.state[k - 1].heading);
-    g.u[k] = same ? g.u[k - 1] : direction(h);
-    g.logged[k] = logged_at(x, t);
+    const double h = state[k].heading;
+    const bool same = k > 0 && same_bits(h, state[k - 1].heading);
+    u[k] = same ? u[k - 1] : direction(h);
+    const bool in_log = logged_at(x, t);
     const TrajectoryWalk::Rates rates = at_midpoints.rates_at(t + grid.step / 2);
-    g.accel[k] = g.logged[k] ? rates.acceleration : 0;
-    g.yaw_rate[k] = g.logged[k] ? rates.yaw_rate : 0;
+    accel[k] = in_log ? rates.acceleration : 0;
+    yaw_rate[k] = in_log ? rates.yaw_rate : 0;
+    logged[k] = in_log;
   }
   return g;
 }

@@ -3,6 +3,7 @@
 // heading in radians counter-clockwise from +x, speed in m/s along the heading, t in s.
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,7 @@ struct Trajectory {
 /// sequence of times; its answers are Trajectory's at those times.
 class TrajectoryWalk {
  public:
-  /// `x` must outlive the walk.
+  /// `x` must outlive the walk, its samples unchanged.
   explicit TrajectoryWalk(const Trajectory& x) : s_(x.samples) {}
 
   /// Trajectory::state_at(t); t no earlier than the time of the walk's previous query.
@@ -116,7 +117,7 @@ class TrajectoryWalk {
     return i_;
   }
 
-  const std::vector<AgentState>& s_;
+  std::span<const AgentState> s_;  // (a copy of the view: no reload of the vector per query)
   std::size_t i_ = 0;
 };
 
