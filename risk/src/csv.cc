@@ -82,6 +82,7 @@ bool Reader::read_physical_line() {
     }
     if (at_end_) return false;
     std::memmove(buffer, buffer + begin_, unread);
+    ++buffer_moves_;
     begin_ = 0;
     end_ = unread;
     const std::streamsize got =

@@ -170,7 +170,9 @@ class PlainRowReader {
 
   /// Reads `line` into `out`, which holds the row read before it (by read or by
   /// parse_scene_row); false, with `out` to be read again, for a row of another shape.
-  bool read(std::string_view line, SceneRow& out) {
+  /// `buffer_moves`: the reader's csv::Reader::buffer_moves(), under which the line read
+  /// before, kept as a view, is still where it was (else every cell is read).
+  bool read(std::string_view line, std::size_t buffer_moves, SceneRow& out) {
     const std::size_t cells = cell_column_.size();
     // Cells [first, stop) are read, from byte `from` to byte `until` (the comma before cell
     // `stop`, or the line's end); the others are the previous row's, at the same place from
@@ -179,7 +181,7 @@ class PlainRowReader {
     // with the line's end, those between are read.
     std::size_t first = 0, stop = cells, from = 0, until = line.size();
     same_agent_ = false;
-    if (std::exchange(previous_valid_, false)) {
+    if (std::exchange(previous_valid_, false) && buffer_moves == previous_moves_) {
       const std::string_view previous = previous_line_;
       const std::size_t prefix = common_prefix(line, previous);
       const std::size_t suffix = common_suffix(line, previous);
@@ -197,7 +199,7 @@ class PlainRowReader {
       // A row of as many cells as the previous one has the shared cells where they were and
       // the others between them, after `from` and before `until`; a line that leaves them
       // no room has some other number of cells.
-      if (first == stop) return from == until + 1 && keep(line);
+      if (first == stop) return from == until + 1 && keep(line, buffer_moves);
       if (until < from) return false;
     }
     // (A quote in the part read leaves some cell not of the common shape: a number stops at
@@ -226,13 +228,14 @@ class PlainRowReader {
         p = cell_stop + 1;
       }
     }
-    return keep(line);
+    return keep(line, buffer_moves);
   }
 
  private:
   // `line` and its cells' ends (cell_end_) become the previous row's.
-  bool keep(std::string_view line) {
-    previous_line_.assign(line);
+  bool keep(std::string_view line, std::size_t buffer_moves) {
+    previous_line_ = line;
+    previous_moves_ = buffer_moves;
     previous_valid_ = true;
     return true;
   }
@@ -280,7 +283,9 @@ class PlainRowReader {
   std::vector<SceneColumn> cell_column_;
   std::vector<std::size_t> cell_end_;  ///< where each cell of the previous line (while
                                        ///< previous_valid_) or of the one being read ends
-  std::string previous_line_;              ///< the last line read, while previous_valid_
+  std::string_view previous_line_;  ///< the last line read, while previous_valid_, in the
+                                    ///< csv::Reader's buffer while it has not moved since
+  std::size_t previous_moves_ = 0;  ///< the reader's buffer_moves() when it was read
   bool previous_valid_ = false;
   std::uint64_t agent_cells_ = 0;  ///< the cells (bit c: cell c) that describe the agent
   bool same_agent_ = false;        ///< see same_agent()
@@ -531,7 +536,7 @@ struct SceneReader::Impl {
     std::string_view line;
     if (!reader.next_line(line)) return false;
     same_agent = false;
-    if (plain.read(line, row)) {
+    if (plain.read(line, reader.buffer_moves(), row)) {
       row.line = reader.line();
       same_agent = plain.same_agent();
     } else {

@@ -574,14 +574,17 @@ TEST(PlainDecimal, ReadsExactlyWhatItsContractSaysAsFromCharsDoes) {
 
 // A row's cells that repeat the previous row's text keep its values unread (the reader's
 // own path); reading each cell quoted (RFC 4180's path, which reads every cell) must give
-// the same scenes, whichever cells repeat: ids, types, every number, an empty mass.
+// the same scenes, whichever cells repeat: ids, types, every number, an empty mass. The
+// file (about 3 MB) is longer than the reader's buffer, which it moves to read on: the line
+// before is then read anew, not viewed where it was.
 TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
   std::mt19937_64 rng(15);
   const auto pick = [&](std::initializer_list<const char*> values) {
     return std::string(*(values.begin() + static_cast<std::ptrdiff_t>(rng() % values.size())));
   };
   std::vector<std::vector<std::string>> rows;
-  for (int scene = 0; scene < 40; ++scene) {
+  constexpr int kScenes = 1500;
+  for (int scene = 0; scene < kScenes; ++scene) {
     for (const char* agent : {"a", "bb"}) {
       std::vector<std::string> row = {std::to_string(scene), agent, pick({"passenger", "bus"}),
                                       "", "1.5", "-2", "0.25", "3", pick({"4", "4.5"}), "2", ""};
@@ -612,11 +615,40 @@ TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
   }
   const std::vector<Scene> a = read_all(write_file("plain.csv", plain));
   const std::vector<Scene> b = read_all(write_file("quoted.csv", quoted));
-  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(a.size(), std::size_t{kScenes});
+  ASSERT_GT(plain.size(), std::size_t{3} << 20);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].first_line, b[i].first_line);
     expect_same_scene(a[i], b[i]);
+  }
+}
+
+// The line before, which a row is compared with, is viewed where the reader read it only
+// while its buffer has not moved. Rows of one length (128 KiB and a little) move it every
+// eight rows or so, and after a move the bytes where the line before was hold a later row
+// whole: with x, heading and speed cycling through 8, 6 and 7 values, one of them is then
+// that later row's and this row's but not the row before's, and must still be read.
+TEST(SceneReader, ReadsEachRowAnewAfterTheReaderMovesItsBuffer) {
+  const std::string id(std::size_t{1} << 17, 'a');
+  std::string text = std::string(kHeader) + "\n";
+  constexpr int kRows = 100;
+  const auto cycle = [](int i, int n) { return std::to_string(i % n); };
+  for (int i = 0; i < kRows; ++i) {
+    text += "s," + id + ",passenger," + std::to_string(100 + i) + "," + cycle(i, 8) + ",2," +
+            cycle(i, 6) + "," + cycle(i, 7) + ",4,2\n";
+  }
+  text += "s,b,passenger,0,0,0,0,0,4,2\n";
+  const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
+  ASSERT_EQ(scenes.size(), 1u);
+  const std::vector<AgentState>& samples = scenes[0].agents[0].samples;
+  ASSERT_EQ(samples.size(), std::size_t{kRows});
+  for (int i = 0; i < kRows; ++i) {
+    const AgentState& s = samples[static_cast<std::size_t>(i)];
+    EXPECT_EQ(s.t, 100 + i);
+    EXPECT_EQ(s.x, i % 8) << "row " << i;
+    EXPECT_EQ(s.heading, i % 6) << "row " << i;
+    EXPECT_EQ(s.speed, i % 7) << "row " << i;
   }
 }
 

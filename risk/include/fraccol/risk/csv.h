@@ -57,6 +57,10 @@ class Reader {
   void split(Record& record);
   /// 1-based number of the physical line next_line() returned.
   std::size_t line() const { return line_; }
+  /// How many times the reader has moved its buffer to read more: a line next_line()
+  /// returned stays where it is, unchanged, while this count does not change (a reader that
+  /// compares each line with the one before it can view that one rather than copy it).
+  std::size_t buffer_moves() const { return buffer_moves_; }
   const std::string& file() const { return file_; }
 
  private:
@@ -68,6 +72,7 @@ class Reader {
   std::istream& in_;
   std::string file_;
   std::size_t line_ = 0;            ///< physical lines consumed so far
+  std::size_t buffer_moves_ = 0;    ///< see buffer_moves()
   std::unique_ptr<char[]> buffer_;  ///< the input read ahead in blocks: at least one whole line
   std::size_t begin_ = 0;           ///< buffer_[begin_, end_) is read but not yet consumed
   std::size_t end_ = 0;
