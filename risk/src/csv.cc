@@ -82,6 +82,7 @@ bool Reader::read_physical_line() {
     }
     if (at_end_) return false;
     std::memmove(buffer, buffer + begin_, unread);
+    ++buffer_moves_;
     begin_ = 0;
     end_ = unread;
     const std::streamsize got =
@@ -260,85 +261,6 @@ Header read_header(Reader& reader, std::span<const Column> columns,
   Record header;
   if (!reader.next(header)) throw InputError(reader.file(), 0, "", std::string(empty_message));
   return Header(header, columns, reader.file());
-}
-
-namespace {
-
-constexpr std::uint64_t kZeros = 0x3030303030303030ULL;  // eight '0' characters
-
-// The value of eight decimal digits d[0..7] held as byte values 0..9 in `d`, d[0] (the most
-// significant) in the lowest byte: pairs, then quadruples, then the whole (Lemire's method,
-// as in fast_float's parse_eight_digits_unrolled).
-std::uint32_t eight_digits(std::uint64_t d) {
-  constexpr std::uint64_t kMask = 0x000000FF000000FFULL;
-  constexpr std::uint64_t kMul1 = 100 + (1000000ULL << 32);
-  constexpr std::uint64_t kMul2 = 1 + (10000ULL << 32);
-  d = d * 10 + (d >> 8);
-  return static_cast<std::uint32_t>(((d & kMask) * kMul1 + ((d >> 16) & kMask) * kMul2) >> 32);
-}
-
-// The digits from p on appended to m (m·10^n + their value); returns where they stop. Eight
-// bytes at a time while eight are left, the run of leading digits found without a branch
-// per digit (whose count would be mispredicted cell by cell). Past 19 digits m wraps; the
-// caller rejects those by count. Inlined: its constants then stay in registers across both
-// calls in plain_decimal.
-[[gnu::always_inline]] inline const char* append_digits(const char* p, const char* end,
-                                                        std::uint64_t& m) {
-  static constexpr std::array<std::uint64_t, 9> kScale = {
-      1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
-  if constexpr (std::endian::native == std::endian::little) {
-    while (end - p >= 8) {
-      std::uint64_t word;
-      std::memcpy(&word, p, 8);
-      // A byte's high bit is set where it is below '0' or above '9'; the lowest such byte is
-      // exact (no carry or borrow reaches it from the digit bytes below), which is all that
-      // counts.
-      const std::uint64_t non_digit =
-          ((word + 0x4646464646464646ULL) | (word - kZeros)) & 0x8080808080808080ULL;
-      const int n = std::countr_zero(non_digit) / 8;  // leading digits, 0 … 8
-      if (n == 0) return p;
-      // The n digits moved to the top: as eight digits, n of them after leading zeros.
-      m = m * kScale[static_cast<std::size_t>(n)] + eight_digits((word - kZeros) << (64 - 8 * n));
-      p += n;
-      if (n < 8) return p;
-    }
-  }
-  for (; p != end && static_cast<unsigned char>(*p - '0') < 10; ++p) {
-    m = 10 * m + static_cast<std::uint64_t>(*p - '0');
-  }
-  return p;
-}
-
-}  // namespace
-
-// The plain decimals that most cells hold, -?d+(.d+)?, read exactly when their digits form
-// an integer m ≤ 2^53 and there are at most 22 fraction digits f: m and 10^f are exact
-// doubles, so the one division m / 10^f is correctly rounded, which is what from_chars
-// returns. Anything else returns nullptr, for from_chars.
-const char* plain_decimal(const char* p, const char* const end, double& value) {
-  static constexpr std::array<double, 23> kPow10 = {
-      1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const bool negative = p != end && *p == '-';
-  if (negative) ++p;
-  const char* const first = p;
-  std::uint64_t m = 0;
-  p = append_digits(p, end, m);
-  if (p == first) return nullptr;
-  std::size_t digits = static_cast<std::size_t>(p - first);
-  std::size_t fraction = 0;
-  if (p != end && *p == '.') {
-    const char* const point = p++;
-    p = append_digits(p, end, m);
-    fraction = static_cast<std::size_t>(p - point - 1);
-    if (fraction == 0) return nullptr;
-    digits += fraction;
-  }
-  // At most 19 digits cannot overflow m; more (or m > 2^53) go to from_chars.
-  if (digits > 19 || m > (std::uint64_t{1} << 53) || fraction > 22) return nullptr;
-  const double magnitude = static_cast<double>(m) / kPow10[fraction];
-  value = negative ? -magnitude : magnitude;
-  return p;
 }
 
 namespace {

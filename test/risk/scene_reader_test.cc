@@ -9,11 +9,15 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
+#include "fraccol/risk/csv.h"
 #include "fraccol/risk/error.h"
 
 #include "test_dir.h"
@@ -491,16 +495,98 @@ TEST(SceneReader, ReadsEveryDecimalAsFromCharsDoes) {
   }
 }
 
+// csv::plain_decimal against its contract, on every shape of text and every distance to the
+// end of what it may read (its fast path loads whole words, so a number near the end takes
+// the other path): it reads the longest -?d+(.d+)? at the start exactly when that has at
+// most 19 digits forming an integer m <= 2^53, returning its end and from_chars's value for
+// it bit for bit; nullptr otherwise. Random texts (0-24 integer digits, 0-26 fraction
+// digits, a sign, leading zeros, a point without digits, something after the number) and
+// the edges: 2^53 and 2^53 + 1, 19 and 20 digits, 7 and 8 integer digits, 7, 8, 15, 16 and
+// 22 fraction digits, zeros with a sign.
+TEST(PlainDecimal, ReadsExactlyWhatItsContractSaysAsFromCharsDoes) {
+  // The contract, from the text alone: the end of the plain decimal at the start of `text`
+  // and its m, or nullopt when there is none or it is past the limits.
+  const auto expected_end = [](std::string_view text) -> std::optional<std::size_t> {
+    std::size_t i = text.starts_with('-') ? 1 : 0;
+    std::uint64_t m = 0;  // of the first 19 digits: more are refused by count
+    std::size_t count = 0;
+    const auto digits = [&] {
+      const std::size_t from = i;
+      for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
+        if (++count <= 19) m = m * 10 + static_cast<std::uint64_t>(text[i] - '0');
+      }
+      return i - from;
+    };
+    if (digits() == 0) return std::nullopt;
+    if (i < text.size() && text[i] == '.') {
+      ++i;
+      if (digits() == 0) return std::nullopt;
+    }
+    if (count > 19 || m > (std::uint64_t{1} << 53)) return std::nullopt;
+    return i;
+  };
+  std::vector<std::string> numbers = {
+      "0", "-0", "0.0", "-0.0", "00.000", "1", "-1", "1.", "-.5", ".5", "-", "", "+1", "1e5",
+      "1.5e3", "9007199254740992", "9007199254740993", "900719925474099.2",
+      "90071992547409.93", "1234567890123456789", "12345678901234567890",
+      "1.234567890123456789", "0.0000000000000000001", "0.00000000000000000001",
+      "1234567.5", "12345678.5", "1.1234567", "1.12345678", "1.123456789012345",
+      "1.1234567890123456", "0.0000000000000000000001", "0.00000000000000000000001",
+      "523.307634867", "-111.570438381", "0.955308188", "15.175113915", "4.5", "9.94",
+      "1x", "1.x", "1..5", "1.5.5", "--1", "1,5", "1\"5"};
+  std::mt19937_64 rng(1414);
+  for (int i = 0; i < 30000; ++i) {
+    std::string text = rng() % 2 ? "-" : "";
+    const int int_digits = static_cast<int>(rng() % 25);
+    const int frac_digits = static_cast<int>(rng() % 27);
+    const bool zeros = rng() % 4 == 0;  // leading zeros, or a zero m
+    for (int d = 0; d < int_digits; ++d) text += static_cast<char>('0' + (zeros ? 0 : rng() % 10));
+    if (frac_digits > 0 || rng() % 8 == 0) text += '.';
+    for (int d = 0; d < frac_digits; ++d) text += static_cast<char>('0' + rng() % 10);
+    numbers.push_back(text);
+  }
+  const std::vector<std::string> afters = {"", ",", ",1.5,2", "e3", ".", "\"", "0123456789.0123456789"};
+  std::size_t accepted = 0;
+  for (const std::string& number : numbers) {
+    for (const std::string& after : afters) {
+      // The number then `after`, cut at every length from the number's end to 24 bytes past.
+      const std::string whole = number + after + std::string(24, ',');
+      for (std::size_t size = number.size(); size <= number.size() + 24; ++size) {
+        // In a buffer of exactly its size, so that a read past its end is one (memcheck).
+        const std::unique_ptr<char[]> exact = std::make_unique_for_overwrite<char[]>(size);
+        std::copy_n(whole.data(), size, exact.get());
+        const std::string_view text(exact.get(), size);
+        double value = -1;
+        const char* const stop = csv::plain_decimal(text.data(), text.data() + text.size(), value);
+        const std::optional<std::size_t> end = expected_end(text);
+        ASSERT_EQ(stop != nullptr, end.has_value()) << "'" << text << "'";
+        if (!stop) continue;
+        ++accepted;
+        ASSERT_EQ(static_cast<std::size_t>(stop - text.data()), *end) << "'" << text << "'";
+        double from = 0;
+        const auto [ptr, ec] = std::from_chars(text.data(), stop, from);
+        ASSERT_TRUE(ec == std::errc() && ptr == stop) << "'" << text << "'";
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(value), std::bit_cast<std::uint64_t>(from))
+            << "'" << text << "'";
+      }
+    }
+  }
+  EXPECT_GT(accepted, numbers.size() * 10);  // most texts are plain decimals within the limits
+}
+
 // A row's cells that repeat the previous row's text keep its values unread (the reader's
 // own path); reading each cell quoted (RFC 4180's path, which reads every cell) must give
-// the same scenes, whichever cells repeat: ids, types, every number, an empty mass.
+// the same scenes, whichever cells repeat: ids, types, every number, an empty mass. The
+// file (about 3 MB) is longer than the reader's buffer, which it moves to read on: the line
+// before is then read anew, not viewed where it was.
 TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
   std::mt19937_64 rng(15);
   const auto pick = [&](std::initializer_list<const char*> values) {
     return std::string(*(values.begin() + static_cast<std::ptrdiff_t>(rng() % values.size())));
   };
   std::vector<std::vector<std::string>> rows;
-  for (int scene = 0; scene < 40; ++scene) {
+  constexpr int kScenes = 1500;
+  for (int scene = 0; scene < kScenes; ++scene) {
     for (const char* agent : {"a", "bb"}) {
       std::vector<std::string> row = {std::to_string(scene), agent, pick({"passenger", "bus"}),
                                       "", "1.5", "-2", "0.25", "3", pick({"4", "4.5"}), "2", ""};
@@ -531,11 +617,40 @@ TEST(SceneReader, ReadsRepeatedCellsAsIfEachWereReadAnew) {
   }
   const std::vector<Scene> a = read_all(write_file("plain.csv", plain));
   const std::vector<Scene> b = read_all(write_file("quoted.csv", quoted));
-  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(a.size(), std::size_t{kScenes});
+  ASSERT_GT(plain.size(), std::size_t{3} << 20);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].first_line, b[i].first_line);
     expect_same_scene(a[i], b[i]);
+  }
+}
+
+// The line before, which a row is compared with, is viewed where the reader read it only
+// while its buffer has not moved. Rows of one length (128 KiB and a little) move it every
+// eight rows or so, and after a move the bytes where the line before was hold a later row
+// whole: with x, heading and speed cycling through 8, 6 and 7 values, one of them is then
+// that later row's and this row's but not the row before's, and must still be read.
+TEST(SceneReader, ReadsEachRowAnewAfterTheReaderMovesItsBuffer) {
+  const std::string id(std::size_t{1} << 17, 'a');
+  std::string text = std::string(kHeader) + "\n";
+  constexpr int kRows = 100;
+  const auto cycle = [](int i, int n) { return std::to_string(i % n); };
+  for (int i = 0; i < kRows; ++i) {
+    text += "s," + id + ",passenger," + std::to_string(100 + i) + "," + cycle(i, 8) + ",2," +
+            cycle(i, 6) + "," + cycle(i, 7) + ",4,2\n";
+  }
+  text += "s,b,passenger,0,0,0,0,0,4,2\n";
+  const std::vector<Scene> scenes = read_all(write_file("SCENES.csv", text));
+  ASSERT_EQ(scenes.size(), 1u);
+  const std::vector<AgentState>& samples = scenes[0].agents[0].samples;
+  ASSERT_EQ(samples.size(), std::size_t{kRows});
+  for (int i = 0; i < kRows; ++i) {
+    const AgentState& s = samples[static_cast<std::size_t>(i)];
+    EXPECT_EQ(s.t, 100 + i);
+    EXPECT_EQ(s.x, i % 8) << "row " << i;
+    EXPECT_EQ(s.heading, i % 6) << "row " << i;
+    EXPECT_EQ(s.speed, i % 7) << "row " << i;
   }
 }
 
