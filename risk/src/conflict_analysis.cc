@@ -201,8 +201,8 @@ GridSeries grid_series(const Trajectory& x, const Grid& grid) {
   g.logged.resize(grid.size);
   g.accel.resize(grid.size);
   g.yaw_rate.resize(grid.size);
-  // One walk at the grid times, one at the midpoints: x.states_at and x.accelerations_at,
-  // x.yaw_rates_at of those times, without their vectors.
+  // One walk at the grid times (x.state_at), one at the midpoints (x.acceleration_at and
+  // x.yaw_rate_at), without vectors of those times.
   // (Through pointers taken once: a store to `logged`, a char, may alias anything, and would
   // have every vector's data pointer loaded again after it.)
   TrajectoryWalk at_times(x), at_midpoints(x);

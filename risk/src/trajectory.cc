@@ -15,16 +15,6 @@ std::size_t interval_of(const std::vector<AgentState>& s, double t) {
 
 using Walk = TrajectoryWalk;
 
-// f(walk, t) for each of `times` (non-decreasing), in one walk.
-template <class F>
-std::vector<double> per_time(const Trajectory& x, const std::vector<double>& times, F f) {
-  std::vector<double> out;
-  out.reserve(times.size());
-  Walk walk(x);
-  for (double t : times) out.push_back(f(walk, t));
-  return out;
-}
-
 }  // namespace
 
 AgentState Trajectory::state_at(double t) const {
@@ -52,14 +42,6 @@ double Trajectory::yaw_rate_at(double t) const {
   if (samples.size() < 2) return 0;
   const std::size_t i = interval_of(samples, t);
   return Walk::turn_rate(samples[i], samples[i + 1]);
-}
-
-std::vector<double> Trajectory::accelerations_at(const std::vector<double>& times) const {
-  return per_time(*this, times, [](Walk& walk, double t) { return walk.acceleration_at(t); });
-}
-
-std::vector<double> Trajectory::yaw_rates_at(const std::vector<double>& times) const {
-  return per_time(*this, times, [](Walk& walk, double t) { return walk.yaw_rate_at(t); });
 }
 
 }  // namespace fraccol::risk

@@ -87,21 +87,6 @@ TEST(Trajectory, YawRateIsTheWrappedHeadingSlope) {
   EXPECT_NEAR(wrap.yaw_rate_at(0.05), (2 * pi - 6.2) / 0.1, 1e-9);
 }
 
-TEST(Trajectory, BatchRatesEqualTheSingleQueriesExactly) {
-  std::vector<double> times;
-  for (double t = -0.5; t < 4.0; t += 0.013) times.push_back(t);
-  times.insert(times.end(), {4.0, 4.0, 9.0});  // repeated and clamped times
-  const std::vector<double> accel = kThree.accelerations_at(times);
-  const std::vector<double> yaw = kThree.yaw_rates_at(times);
-  ASSERT_EQ(accel.size(), times.size());
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    EXPECT_EQ(accel[i], kThree.acceleration_at(times[i])) << times[i];
-    EXPECT_EQ(yaw[i], kThree.yaw_rate_at(times[i])) << times[i];
-  }
-  const Trajectory one = make({{2.0, 3, 4, 1.0, 7}});
-  EXPECT_EQ(one.accelerations_at({1.0, 3.0}), (std::vector<double>{0.0, 0.0}));
-}
-
 TEST(Trajectory, SingleSampleIsConstant) {
   const Trajectory one = make({{2.0, 3, 4, 1.0, 7}});
   const AgentState s = one.state_at(10);
@@ -154,7 +139,7 @@ TEST(TrajectoryWalk, AnswersAsThePointQueriesBitForBit) {
   times.push_back(samples.back().t);
   std::sort(times.begin(), times.end());
   for (const Trajectory& tr : {make(samples), make({{2.0, 3, 4, 1.0, 7}})}) {
-    TrajectoryWalk states(tr), rates(tr), accel(tr), yaw(tr);
+    TrajectoryWalk states(tr), rates(tr);
     for (double t : times) {
       const AgentState a = states.state_at(t), b = tr.state_at(t);
       ASSERT_EQ(bits(a.t), bits(b.t)) << t;
@@ -165,8 +150,6 @@ TEST(TrajectoryWalk, AnswersAsThePointQueriesBitForBit) {
       const TrajectoryWalk::Rates r = rates.rates_at(t);
       ASSERT_EQ(bits(r.acceleration), bits(tr.acceleration_at(t))) << t;
       ASSERT_EQ(bits(r.yaw_rate), bits(tr.yaw_rate_at(t))) << t;
-      ASSERT_EQ(bits(accel.acceleration_at(t)), bits(tr.acceleration_at(t))) << t;
-      ASSERT_EQ(bits(yaw.yaw_rate_at(t)), bits(tr.yaw_rate_at(t))) << t;
     }
   }
 }

@@ -29,7 +29,9 @@ template <typename Samples, typename TimeOf>
 std::size_t interval_index_from(const Samples& samples, double t, std::size_t from,
                                 TimeOf time_of) {
   const std::size_t n = std::size(samples);
-  while (from + 2 < n && time_of(samples[from + 1]) <= t) ++from;
+  if (n < 2) return from;
+  const std::size_t last = n - 2;
+  while (from < last && time_of(samples[from + 1]) <= t) ++from;
   return from;
 }
 

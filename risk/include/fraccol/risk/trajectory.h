@@ -9,6 +9,7 @@
 
 #include "fraccol/risk/agent.h"
 #include "fraccol/risk/geometry.h"
+#include "fraccol/risk/interval_search.h"
 
 namespace fraccol::risk {
 
@@ -41,15 +42,12 @@ struct Trajectory {
   double acceleration_at(double t) const;
   /// Yaw rate [rad/s] at `t`: wrapped heading difference over the containing interval.
   double yaw_rate_at(double t) const;
-  /// acceleration_at and yaw_rate_at for each of `times` (non-decreasing), in one pass.
-  std::vector<double> accelerations_at(const std::vector<double>& times) const;
-  std::vector<double> yaw_rates_at(const std::vector<double>& times) const;
 };
 
-/// A trajectory read at non-decreasing times in one forward walk over its samples: the batch
-/// queries above are made of it, and a loop that reads a log sample by sample uses it
-/// directly (inline, so that such a loop pays no call per sample). One walk serves one
-/// sequence of times; its answers are Trajectory's at those times.
+/// A trajectory read at non-decreasing times in one forward walk over its samples: states_at
+/// is made of it, and a loop that reads a log sample by sample uses it directly (inline, so
+/// that such a loop pays no call per sample). One walk serves one sequence of times; its
+/// answers are Trajectory's at those times.
 class TrajectoryWalk {
  public:
   /// `x` must outlive the walk, its samples unchanged.
@@ -71,16 +69,6 @@ class TrajectoryWalk {
     if (s_.size() < 2) return {};
     const std::size_t i = interval_at(t);
     return {slope_of_speed(s_[i], s_[i + 1]), turn_rate(s_[i], s_[i + 1])};
-  }
-  double acceleration_at(double t) {
-    if (s_.size() < 2) return 0;
-    const std::size_t i = interval_at(t);
-    return slope_of_speed(s_[i], s_[i + 1]);
-  }
-  double yaw_rate_at(double t) {
-    if (s_.size() < 2) return 0;
-    const std::size_t i = interval_at(t);
-    return turn_rate(s_[i], s_[i + 1]);
   }
 
   /// Linear interpolation at t between two samples (heading along the shorter arc).
@@ -107,7 +95,7 @@ class TrajectoryWalk {
  private:
   // The walk's interval: the one with s[i].t <= t < s[i+1].t, for t inside the log.
   void advance(double t) {
-    while (s_[i_ + 1].t <= t) ++i_;
+    i_ = interval_index_from(s_, t, i_, [](const AgentState& a) { return a.t; });
   }
   // Index of the interval holding t, clamped to the first and last; two samples at least.
   std::size_t interval_at(double t) {
