@@ -170,12 +170,12 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
   const std::string meta_file = inputs.meta ? inputs.meta->string() : std::string();
   const std::map<std::string, risk::SceneMeta> meta =
       inputs.meta ? risk::read_meta(*inputs.meta) : std::map<std::string, risk::SceneMeta>{};
-  std::size_t meta_used = 0, agents = 0, smoothed = 0;
+  std::size_t meta_used = 0, scenes = 0, smoothed = 0;
   risk::SceneReader reader(inputs.scenes);
   const std::string& scenes_file = reader.file_name();
   InOrderPool<ScoredScene> pool(inputs.threads, [&](ScoredScene&& s) {
     for (const std::string& line : s.debug) spdlog::debug("{}", line);
-    agents += 2;
+    ++scenes;
     smoothed += s.smoothed;
     visit(s.conflict, s.score, s.meta);
   });
@@ -193,9 +193,8 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     });
     if (!next) break;
     meta_used += next->second != nullptr;
-    pool.submit([&, job = std::make_shared<std::pair<risk::Scene, const risk::SceneMeta*>>(
-                        std::move(*next))] {
-      return score_scene(std::move(job->first), job->second, model, inputs, scenes_file, meta_file);
+    pool.submit([&, job = std::move(*next)]() mutable {
+      return score_scene(std::move(job.first), job.second, model, inputs, scenes_file, meta_file);
     });
   }
   pool.finish();
@@ -212,7 +211,7 @@ void score_scenes(const ScoreInputs& inputs, const ScoredSceneVisitor& visit) {
     spdlog::warn("{} of {} agents' logs have measurement noise (their positions move more than "
                  "{} m sideways of their own heading); they were analysed and scored smoothed "
                  "(README \"Noisy logs\"; --verbose lists them)",
-                 smoothed, agents, risk::kNoisyPosition);
+                 smoothed, 2 * scenes, risk::kNoisyPosition);  // two agents a scene (the reader's rule)
   }
 }
 

@@ -42,7 +42,8 @@ class InOrderPool {
   /// Computes `work` (on the pool) and delivers the oldest items whose turn has come. An
   /// exception of an item's work is rethrown here or by finish(), when its turn comes:
   /// the first one in submission order, whatever thread met its error first.
-  void submit(std::function<T()> work) {
+  template <class Work>
+  void submit(Work work) {
     if (!pool_) {
       deliver_(work());
       return;
